@@ -1,0 +1,62 @@
+// Momentum of both phases (Eqs. 3-4), per unit mass of each phase, in the
+// non-conservative form on the moving mesh:
+//
+//     ddt(U) + div(phi_rel, U) - U div(phi_abs) = dU/dt + (U - U_g).grad(U)
+//
+// The implicit part of the drag stays in the matrix; gravity, the pressure
+// gradients and the explicit drag coupling are face fluxes of pEqn.H.
+
+tmp<fvVectorMatrix> tUaEqn;
+tmp<fvVectorMatrix> tUbEqn;
+
+// Fluid: tau^f = 2 rho_b nu^eff S^f (Eqs. 4-5, not weighted by beta)
+{
+    const volScalarField rBeta(1/max(beta, alphaSmall));
+
+    tUbEqn =
+    (
+        fvm::ddt(Ub)
+      + fvm::div(phib, Ub, "div(phi.b,U.b)")
+      - fvm::Sp(fvc::div(fvc::absolute(phib, Ub)), Ub)
+      - rBeta
+       *(
+            fvm::laplacian(fvc::interpolate(nuEffb), Ub)
+          + fvc::div(nuEffb*dev2(T(fvc::grad(Ub))))
+        )
+    );
+
+    if (sedimentPresent)
+    {
+        tUbEqn.ref() += fvm::Sp(alpha*K/rhob, Ub);
+    }
+
+    tUbEqn.ref().relax();
+}
+
+// Sediment: tau^s = 2 rho_a (alpha nu_a + nu_s) S^s (Eqs. 13-16)
+if (sedimentPresent)
+{
+    tUaEqn =
+    (
+        fvm::ddt(Ua)
+      + fvm::div(phia, Ua, "div(phi.a,U.a)")
+      - fvm::Sp(fvc::div(fvc::absolute(phia, Ua)), Ua)
+      + fvm::Sp(beta*K/rhoa, Ua)
+    );
+
+    if (friction.active() || nua.value() > 0)
+    {
+        const volScalarField nuaTotal(alpha*nua + nuFra);
+
+        tUaEqn.ref() -=
+            1/max(alpha, alphaSmall)
+           *(
+                fvm::laplacian(fvc::interpolate(nuaTotal), Ua)
+              + fvc::div(nuaTotal*dev2(T(fvc::grad(Ua))))
+            );
+    }
+
+    tUaEqn.ref().relax();
+}
+
+fvVectorMatrix& UbEqn = tUbEqn.ref();

@@ -1,0 +1,66 @@
+// Closures of the current alpha and velocities.  Terms switched off
+// ('none') are neither evaluated nor stored.
+{
+    // Contact pressure, Eq. 9
+    if (contactPressure->active())
+    {
+        pff = contactPressure->pff(alpha);
+        pffPrime = contactPressure->pffPrime(alpha);
+    }
+
+    // Shear rate |S| = sqrt(2 S:S) of the particle phase, S of Eq. 6
+    if (friction.active() || shearPressure.active())
+    {
+        magSa = Foam::sqrt(2.0)*mag(dev(symm(fvc::grad(Ua))));
+    }
+
+    // Shear-induced pressure, Eqs. 10-11, relaxed by Eq. 12 with dilatancy
+    if (shearPressure.active())
+    {
+        if (rheology.dilatancy())
+        {
+            const volScalarField relaxRate(rheology.relaxPa()*magSa);
+
+            fvScalarMatrix paEqn
+            (
+                fvm::ddt(pa)
+              + fvm::div(phia, pa, "div(phi.a,pa)")
+              - fvm::Sp(fvc::div(fvc::absolute(phia, Ua)), pa)
+             ==
+              - fvm::Sp(relaxRate, pa)
+              + relaxRate*shearPressure.pInf(alpha, magSa)
+            );
+            paEqn.relax();
+            paEqn.solve();
+            pa.max(0);
+        }
+        else
+        {
+            pa = shearPressure.pInf(alpha, magSa);
+        }
+    }
+
+    // Total particle pressure, Eq. 8
+    if (contactPressure->active() || shearPressure.active())
+    {
+        pS = pff + pa;
+    }
+
+    // mu(I) friction, Eqs. 14 and 16, capped at nuMax
+    if (friction.active())
+    {
+        muI = friction.muI(pS, magSa);
+        nuFra = min(friction.nuFra(pS, magSa, muI), nuMax);
+        muFra = rhoa*nuFra;
+    }
+
+    // Effective fluid viscosity, Eq. 7
+    if (fluidViscosity.active())
+    {
+        nuEffb = fluidViscosity.nuEff(alpha);
+        muEff = rhob*nuEffb;
+    }
+
+    // Drag coefficient of Eqs. 3-4
+    K = drag.K(alpha, mag(Ua - Ub));
+}

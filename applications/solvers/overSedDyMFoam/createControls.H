@@ -1,0 +1,16 @@
+// Time-step and algorithm controls (read again every step by readControls.H)
+
+bool adjustTimeStep = false;
+scalar maxCo = 1;
+scalar maxAlphaCo = 1;
+scalar maxDeltaT = GREAT;
+
+bool correctPhi = false;
+bool ddtCorr = true;
+bool moveMeshOuterCorrectors = false;
+bool massFluxInterpolation = false;
+bool checkMeshCourantNo = false;
+bool adjustFringe = false;
+label nAlphaCorr = 1;
+
+#include "readControls.H"

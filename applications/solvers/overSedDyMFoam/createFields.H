@@ -1,0 +1,423 @@
+// Material properties -------------------------------------------------------
+
+Info<< "Reading transportProperties\n" << endl;
+
+IOdictionary transportProperties
+(
+    IOobject
+    (
+        "transportProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    )
+);
+
+// Sediment (a) may have zero molecular viscosity, the fluid (b) may not
+const sediment::phase phasea(transportProperties, "a", true);
+const sediment::phase phaseb(transportProperties, "b", false);
+
+const dimensionedScalar& rhoa = phasea.rho();
+const dimensionedScalar& rhob = phaseb.rho();
+const dimensionedScalar& nua = phasea.nu();
+const dimensionedScalar& nub = phaseb.nu();
+
+// Cap of the frictional viscosity and floor of alpha in divisions by alpha
+const dimensionedScalar nuMax
+(
+    "nuMax",
+    dimViscosity,
+    sediment::readPositive(transportProperties, "nuMax", 1e3)
+);
+const scalar alphaSmall
+(
+    sediment::readPositive(transportProperties, "alphaSmall", 1e-6)
+);
+// Optional numerical diffusivity of alpha [m2/s]
+const dimensionedScalar alphaDiffusion
+(
+    "alphaDiffusion",
+    dimViscosity,
+    sediment::readNonNegative(transportProperties, "alphaDiffusion", 0)
+);
+
+
+// Closures ------------------------------------------------------------------
+
+IOdictionary interfacialProperties
+(
+    IOobject
+    (
+        "interfacialProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    )
+);
+const sediment::interfacialDrag drag(interfacialProperties, phasea, phaseb);
+
+IOdictionary ppProperties
+(
+    IOobject
+    (
+        "ppProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    )
+);
+const autoPtr<sediment::ppModel> contactPressure
+(
+    sediment::ppModel::New(ppProperties)
+);
+const scalar alphaMax = contactPressure->alphaMax();
+
+IOdictionary granularRheologyProperties
+(
+    IOobject
+    (
+        "granularRheologyProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    )
+);
+const sediment::granularRheology rheology
+(
+    granularRheologyProperties,
+    phasea,
+    phaseb
+);
+const sediment::frictionModel& friction = rheology.friction();
+const sediment::pPressureModel& shearPressure = rheology.pPressure();
+const sediment::fluidViscosityModel& fluidViscosity =
+    rheology.fluidViscosity();
+
+
+// Solved fields -------------------------------------------------------------
+
+Info<< "Reading field alpha.a\n" << endl;
+volScalarField alpha
+(
+    IOobject
+    (
+        "alpha.a",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+#include "checkAlpha.H"
+
+volScalarField beta
+(
+    IOobject
+    (
+        "alpha.b",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    scalar(1) - alpha
+);
+
+Info<< "Reading field U.a\n" << endl;
+volVectorField Ua
+(
+    IOobject
+    (
+        "U.a",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+Info<< "Reading field U.b\n" << endl;
+volVectorField Ub
+(
+    IOobject
+    (
+        "U.b",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+Info<< "Reading field p_rbgh\n" << endl;
+volScalarField p_rbgh
+(
+    IOobject
+    (
+        "p_rbgh",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+// Phase volumetric fluxes, held relative to the mesh motion between the
+// pressure corrections (as the mixture flux of pimpleFoam)
+surfaceScalarField phia
+(
+    IOobject
+    (
+        "phi.a",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::AUTO_WRITE
+    ),
+    fvc::flux(Ua)
+);
+
+surfaceScalarField phib
+(
+    IOobject
+    (
+        "phi.b",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::AUTO_WRITE
+    ),
+    fvc::flux(Ub)
+);
+
+// Mixture flux, Eq. 30 (relative to the mesh motion)
+surfaceScalarField phi
+(
+    IOobject
+    (
+        "phi",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    fvc::interpolate(alpha)*phia + fvc::interpolate(beta)*phib
+);
+
+// Mixture velocity, Eq. 28
+volVectorField U
+(
+    IOobject
+    (
+        "U",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    alpha*Ua + beta*Ub
+);
+
+
+// Gravity and the hydrostatic fluid pressure --------------------------------
+
+#include "readGravitationalAcceleration.H"
+#include "readhRef.H"
+#include "gh.H"
+
+volScalarField p_hyd
+(
+    IOobject
+    (
+        "p_hyd",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    rhob*gh
+);
+
+label pRefCell = 0;
+scalar pRefValue = 0;
+setRefCell(p_rbgh, pimple.dict(), pRefCell, pRefValue);
+mesh.setFluxRequired(p_rbgh.name());
+mesh.setFluxRequired(alpha.name());
+
+
+// Closure fields ------------------------------------------------------------
+
+// Drag coefficient K of f_a = alpha beta K (U_b - U_a)
+volScalarField K
+(
+    IOobject("K", runTime.timeName(), mesh),
+    mesh,
+    dimensionedScalar(dimDensity/dimTime, Zero)
+);
+
+// Contact pressure p_c^s (Eq. 9)
+volScalarField pff
+(
+    IOobject
+    (
+        "pff",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        contactPressure->active() ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+    ),
+    mesh,
+    dimensionedScalar(dimPressure, Zero),
+    zeroGradientFvPatchScalarField::typeName
+);
+
+// Its derivative dp_c^s/dalpha, for the implicit flux in the alpha equation
+volScalarField pffPrime
+(
+    IOobject("pffPrime", runTime.timeName(), mesh),
+    mesh,
+    dimensionedScalar(dimPressure, Zero),
+    zeroGradientFvPatchScalarField::typeName
+);
+
+// Shear-induced particle pressure p_s^s (Eqs. 10-12)
+volScalarField pa
+(
+    IOobject
+    (
+        "pa",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        shearPressure.active() ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+    ),
+    mesh,
+    dimensionedScalar(dimPressure, Zero),
+    zeroGradientFvPatchScalarField::typeName
+);
+
+// Total particle pressure p^s = p_c^s + p_s^s (Eq. 8)
+volScalarField pS
+(
+    IOobject
+    (
+        "pS",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    pff + pa,
+    zeroGradientFvPatchScalarField::typeName
+);
+
+// Shear rate |S| = sqrt(2 S:S) of the particle phase
+volScalarField magSa
+(
+    IOobject("magS.a", runTime.timeName(), mesh),
+    mesh,
+    dimensionedScalar(inv(dimTime), Zero)
+);
+
+// Friction coefficient mu(I) (Eq. 14)
+volScalarField muI
+(
+    IOobject
+    (
+        "muI",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh,
+    dimensionedScalar(dimless, Zero)
+);
+
+// Frictional kinematic viscosity nu_s (Eq. 16) and rho_a nu_s
+volScalarField nuFra
+(
+    IOobject("nuFra", runTime.timeName(), mesh),
+    mesh,
+    dimensionedScalar(dimViscosity, Zero)
+);
+
+volScalarField muFra
+(
+    IOobject
+    (
+        "muFra",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    rhoa*nuFra
+);
+
+// Effective fluid viscosity nu^eff (Eq. 7) and rho_b nu^eff
+volScalarField nuEffb
+(
+    IOobject("nuEff.b", runTime.timeName(), mesh),
+    mesh,
+    nub
+);
+
+volScalarField muEff
+(
+    IOobject
+    (
+        "muEff",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    rhob*nuEffb
+);
+
+// Diffusivity of the implicit contact-pressure flux in the alpha equation,
+// set by each pressure correction
+surfaceScalarField alphaPpDiffusivity
+(
+    IOobject("alphaPpDiffusivity", runTime.timeName(), mesh),
+    mesh,
+    dimensionedScalar(dimViscosity, Zero)
+);
+
+// Is there sediment anywhere, now or through a boundary?  Without it the
+// solver is a single-phase PIMPLE solver for the fluid and evaluates none
+// of the particle-phase terms.
+const bool sedimentPresent =
+    gMax(alpha.primitiveField()) > 0
+ || returnReduce
+    (
+        [&]()
+        {
+            forAll(alpha.boundaryField(), patchi)
+            {
+                if (max(alpha.boundaryField()[patchi]) > 0)
+                {
+                    return true;
+                }
+            }
+            return false;
+        }(),
+        orOp<bool>()
+    );
+
+if (!sedimentPresent)
+{
+    Info<< "No sediment in alpha.a (interior and boundaries are 0):"
+        << " solving the fluid phase only" << nl << endl;
+    Ua = Ub;
+    phia = phib;
+}

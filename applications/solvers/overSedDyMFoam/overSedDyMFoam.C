@@ -1,0 +1,136 @@
+/*---------------------------------------------------------------------------*\
+  overSedDyMFoam: two-phase sediment transport with moving rigid bodies
+  on OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of overSedDyMFoam.
+
+    overSedDyMFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See the file LICENSE.
+
+Application
+    overSedDyMFoam
+
+Group
+    grpMultiphaseSolvers grpMovingMeshSolvers
+
+Description
+    Two-phase Eulerian-Eulerian solver for sediment (phase a) in a fluid
+    (phase b), laminar, with static, morphing or overset meshes, so that
+    rigid bodies moved by the 6-DoF motion solver of the library
+    sixDoFRigidBodyMotionSedFoam feel fluid and granular forces.
+
+    Equations (see README.md for the map to the paper):
+    - mass of both phases on the moving mesh (Eqs. 1-2), alpha in the
+      relative-velocity form (Eqs. 27-31), alphaEqn.H;
+    - momentum of both phases (Eqs. 3-4) with the fluid stress of Eqs. 5-7,
+      the particle pressure of Eqs. 8-12 and the mu(I) stress of Eqs. 13-16,
+      UEqns.H, closures.H;
+    - excess pore pressure p_rbgh, PIMPLE, with partial elimination of the
+      drag coupling, pEqn.H;
+    - time step from the Courant numbers of Eqs. 34-35.
+
+    Without constant/dynamicMeshDict the mesh is static and the solver is a
+    plain laminar sedFoam.  Where alpha.a is zero everywhere (interior and
+    boundaries) only the fluid phase is solved.
+
+    Turbulence models are not part of this solver.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "dynamicFvMesh.H"
+#include "pimpleControl.H"
+#include "constrainHbyA.H"
+#include "constrainPressure.H"
+
+#include "dynamicOversetFvMesh.H"
+#include "cellCellStencilObject.H"
+#include "localMin.H"
+#include "oversetAdjustPhi.H"
+
+#include "sedimentPhase.H"
+#include "sedimentChecks.H"
+#include "interfacialDrag.H"
+#include "ppModel.H"
+#include "granularRheology.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Two-phase (sediment and fluid) Eulerian solver on static,"
+        " morphing or overset meshes, for rigid bodies moved by fluid"
+        " and granular forces."
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createDynamicFvMesh.H"
+
+    pimpleControl pimple(mesh);
+
+    #include "createControls.H"
+    #include "createFields.H"
+    #include "createOversetFields.H"
+    #include "createFaceVelocities.H"
+
+    #include "CourantNos.H"
+    #include "setInitialDeltaT.H"
+
+    // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readControls.H"
+        #include "CourantNos.H"
+        #include "setDeltaT.H"
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        while (pimple.loop())
+        {
+            if (pimple.firstIter() || moveMeshOuterCorrectors)
+            {
+                #include "moveMesh.H"
+            }
+
+            if (sedimentPresent)
+            {
+                #include "alphaEqn.H"
+                #include "closures.H"
+            }
+
+            #include "UEqns.H"
+
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+        }
+
+        p_hyd = rhob*gh;
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,339 @@
+// Pressure correction for the excess pore pressure p_rbgh (p = p_rbgh +
+// rho_b g.h).  Each phase flux is
+//
+//     phi_k = phiHbyA_k + c_k phi_other - D_k snGrad(p_rbgh)|Sf|
+//
+// where c_k is the explicit drag coupling.  The two are solved for phi_a,
+// phi_b face by face (partial elimination), so that a strong drag does not
+// need outer iterations to couple the phases.  The absolute mixture flux
+// alphaf phi_a + betaf phi_b is divergence free (sum of Eqs. 1-2).
+{
+    const surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
+
+    // rAUf*ddtCorr(U, phi, Uf), zero on faces of old overset hole cells
+    const auto ddtCorrFlux =
+        [&]
+        (
+            const surfaceScalarField& rAUf,
+            const volVectorField& Uk,
+            const surfaceScalarField& phik,
+            const autoPtr<surfaceVectorField>& Ufk
+        )
+        {
+            tmp<surfaceScalarField> tcorr(rAUf*fvc::ddtCorr(Uk, phik, Ufk));
+            if (overset)
+            {
+                tcorr.ref() *=
+                    localMin<scalar>(mesh).interpolate(cellMask.oldTime());
+            }
+            return tcorr;
+        };
+    const surfaceScalarField betaf("betaf", scalar(1) - alphaf);
+
+    // Fluid phase
+    volScalarField rAUb("rAU.b", 1/UbEqn.A());
+    if (overset)
+    {
+        mesh.interpolate(rAUb);
+    }
+    const surfaceScalarField rAUbf("rAUf.b", fvc::interpolate(rAUb));
+
+    volVectorField HbyAb("HbyA.b", Ub);
+    HbyAb = constrainHbyA(rAUb*UbEqn.H(), Ub, p_rbgh);
+
+    surfaceScalarField phiHbyAb("phiHbyA.b", fvc::flux(HbyAb));
+    if (ddtCorr)
+    {
+        phiHbyAb += ddtCorrFlux(rAUbf, Ub, phib, Ubf);
+    }
+
+    // Sediment phase
+    autoPtr<volScalarField> rAUa;
+    autoPtr<volVectorField> HbyAa;
+    autoPtr<surfaceScalarField> rAUaf;
+    autoPtr<surfaceScalarField> phiForcea;
+
+    surfaceScalarField phiHbyA("phiHbyA", phiHbyAb);
+    surfaceScalarField Dp("Dp", rAUbf/rhob);
+
+    // Coefficients of the partial elimination (sediment only)
+    autoPtr<volScalarField> couplea, coupleb;
+    autoPtr<surfaceScalarField> phiHbyA0a, phiHbyA0b, Dpa, Dpb, rDenomf;
+
+    if (sedimentPresent)
+    {
+        fvVectorMatrix& UaEqn = tUaEqn.ref();
+
+        rAUa.reset(new volScalarField("rAU.a", 1/UaEqn.A()));
+        if (overset)
+        {
+            mesh.interpolate(rAUa());
+        }
+        rAUaf.reset
+        (
+            new surfaceScalarField("rAUf.a", fvc::interpolate(rAUa()))
+        );
+
+        HbyAa.reset(new volVectorField("HbyA.a", Ua));
+        HbyAa() = constrainHbyA(rAUa()*UaEqn.H(), Ua, p_rbgh);
+
+        // Buoyancy-reduced gravity (Eq. 3 with the hydrostatic part of p
+        // removed) and the particle-pressure gradient per unit alpha
+        phiForcea.reset
+        (
+            new surfaceScalarField
+            (
+                "phiForce.a",
+                rAUaf()*(1 - rhob/rhoa)*(g & mesh.Sf())
+            )
+        );
+        if (contactPressure->active() || shearPressure.active())
+        {
+            phiForcea() -=
+                rAUaf()*fvc::snGrad(pS)*mesh.magSf()
+               /(rhoa*max(alphaf, alphaSmall));
+        }
+
+        surfaceScalarField phiHbyAa
+        (
+            "phiHbyA.a",
+            fvc::flux(HbyAa()) + phiForcea()
+        );
+        if (ddtCorr)
+        {
+            phiHbyAa += ddtCorrFlux(rAUaf(), Ua, phia, Uaf);
+        }
+
+        // Explicit drag coupling c_a = rAU_a beta K/rho_a, c_b likewise
+        couplea.reset(new volScalarField("couple.a", rAUa()*beta*K/rhoa));
+        coupleb.reset(new volScalarField("couple.b", rAUb*alpha*K/rhob));
+
+        const surfaceScalarField ca(fvc::interpolate(couplea()));
+        const surfaceScalarField cb(fvc::interpolate(coupleb()));
+
+        rDenomf.reset(new surfaceScalarField("rDenomf", 1/(1 - ca*cb)));
+
+        phiHbyA0a.reset
+        (
+            new surfaceScalarField(rDenomf()*(phiHbyAa + ca*phiHbyAb))
+        );
+        phiHbyA0b.reset
+        (
+            new surfaceScalarField(rDenomf()*(phiHbyAb + cb*phiHbyAa))
+        );
+        Dpa.reset
+        (
+            new surfaceScalarField
+            (
+                rDenomf()*(rAUaf()/rhoa + ca*rAUbf/rhob)
+            )
+        );
+        Dpb.reset
+        (
+            new surfaceScalarField
+            (
+                rDenomf()*(rAUbf/rhob + cb*rAUaf()/rhoa)
+            )
+        );
+
+        phiHbyA = alphaf*phiHbyA0a() + betaf*phiHbyA0b();
+        Dp = alphaf*Dpa() + betaf*Dpb();
+    }
+
+    if (overset && adjustFringe)
+    {
+        fvc::makeRelative(phiHbyA, U);
+        oversetAdjustPhi(phiHbyA, U);
+        fvc::makeAbsolute(phiHbyA, U);
+    }
+
+    // fixedFluxPressure: the mixture flux equals the wall velocity flux
+    constrainPressure(p_rbgh, U, phiHbyA, Dp);
+
+    // snGrad(p_rbgh)|Sf|, with the non-orthogonal correction of pEqn
+    surfaceScalarField snGradpMagSf
+    (
+        IOobject("snGradpMagSf", runTime.timeName(), mesh),
+        mesh,
+        dimensionedScalar(p_rbgh.dimensions()*dimArea/dimLength, Zero)
+    );
+
+    while (pimple.correctNonOrthogonal())
+    {
+        fvScalarMatrix pEqn
+        (
+            fvm::laplacian(Dp, p_rbgh) == fvc::div(phiHbyA)
+        );
+
+        pEqn.setReference(pRefCell, getRefCellValue(p_rbgh, pRefCell));
+
+        pEqn.solve(mesh.solver(p_rbgh.select(pimple.finalInnerIter())));
+
+        if (pimple.finalNonOrthogonalIter())
+        {
+            const surfaceScalarField pFlux(pEqn.flux());
+            snGradpMagSf = pFlux/Dp;
+            phi = phiHbyA - pFlux;
+        }
+    }
+
+    #include "continuityErrsSed.H"
+
+    // Explicit relaxation for the next outer iteration; the fluxes and
+    // velocities below use the unrelaxed, conservative pressure gradient
+    p_rbgh.relax();
+
+    // Phase fluxes and velocities.  The cell velocities add the face forces
+    // (pressure, gravity, particle pressure) reconstructed to the cells;
+    // where a phase velocity is fixed the wall takes the force, so its face
+    // does not contribute.
+    const auto wallForceFree =
+        [](const surfaceScalarField& forceFlux, const volVectorField& Uk)
+        {
+            tmp<surfaceScalarField> tflux(new surfaceScalarField(forceFlux));
+            surfaceScalarField::Boundary& bf = tflux.ref().boundaryFieldRef();
+            forAll(bf, patchi)
+            {
+                if (Uk.boundaryField()[patchi].fixesValue())
+                {
+                    bf[patchi] = Zero;
+                }
+            }
+            return tflux;
+        };
+
+    const surfaceScalarField pGradFluxb(-rAUbf/rhob*snGradpMagSf);
+    const volVectorField Ubstar
+    (
+        HbyAb + fvc::reconstruct(wallForceFree(pGradFluxb, Ub))
+    );
+
+    if (sedimentPresent)
+    {
+        phia = phiHbyA0a() - Dpa()*snGradpMagSf;
+        phib = phiHbyA0b() - Dpb()*snGradpMagSf;
+
+        const volVectorField Uastar
+        (
+            HbyAa()
+          + fvc::reconstruct
+            (
+                wallForceFree
+                (
+                    surfaceScalarField
+                    (
+                        phiForcea() - rAUaf()/rhoa*snGradpMagSf
+                    ),
+                    Ua
+                )
+            )
+        );
+
+        const volScalarField rDenom(1/(1 - couplea()*coupleb()));
+
+        Ua = rDenom*(Uastar + couplea()*Ubstar);
+        Ub = rDenom*(Ubstar + coupleb()*Uastar);
+
+        // Diffusivity of the implicit contact-pressure flux of the next
+        // alpha equation: the sediment flux driven by -grad(p_c) when the
+        // fluid must flow back through the grains (closed 1-D column),
+        //     alpha u_a = beta f/(K + (beta rho_a + alpha rho_b)/dt),
+        // with f = -p_c' grad(alpha).  It is exact in the drag-dominated
+        // limit (Darcy consolidation) and gives the implicit wave equation
+        // of the inertial limit.
+        if (contactPressure->active())
+        {
+            const dimensionedScalar rDeltaT(1/runTime.deltaT());
+
+            alphaPpDiffusivity = fvc::interpolate
+            (
+                beta*pffPrime
+               /(K + (beta*rhoa + alpha*rhob)*rDeltaT)
+            );
+        }
+    }
+    else
+    {
+        phib = phiHbyAb + pGradFluxb;
+        Ub = Ubstar;
+    }
+
+    #include "setWallFluxes.H"
+
+    if (sedimentPresent)
+    {
+        phi = alphaf*phia + betaf*phib;
+
+        // The mixture part of the cell velocities follows the conservative
+        // mixture flux.  In a packed bed gravity and the particle-pressure
+        // gradient cancel face by face but not exactly in the reconstructed
+        // cell forces, and drag does not damp the mixture mode: without this
+        // a checkerboard grows in the cell velocities.
+        const volVectorField dUmix
+        (
+            fvc::reconstruct(phi) - (alpha*Ua + beta*Ub)
+        );
+        Ua += dUmix;
+        Ub += dUmix;
+
+        if (overset)
+        {
+            Ua *= cellMask;
+            Ub *= cellMask;
+        }
+        Ua.correctBoundaryConditions();
+        Ub.correctBoundaryConditions();
+    }
+    else
+    {
+        phi = phib;
+        phia = phib;
+
+        if (overset)
+        {
+            Ub *= cellMask;
+        }
+        Ub.correctBoundaryConditions();
+        Ua = Ub;
+    }
+
+    U = alpha*Ua + beta*Ub;
+
+    // Face velocities for the next mesh motion, from the absolute fluxes
+    if (mesh.dynamic())
+    {
+        const surfaceVectorField n(mesh.Sf()/mesh.magSf());
+
+        Ubf() = fvc::interpolate(Ub);
+        Ubf() += n*(phib/mesh.magSf() - (n & Ubf()));
+
+        if (sedimentPresent)
+        {
+            Uaf() = fvc::interpolate(Ua);
+            Uaf() += n*(phia/mesh.magSf() - (n & Uaf()));
+        }
+    }
+
+    // Fluxes relative to the mesh motion for the next transport step
+    fvc::makeRelative(phib, Ub);
+    if (sedimentPresent)
+    {
+        fvc::makeRelative(phia, Ua);
+    }
+    else
+    {
+        phia = phib;
+    }
+    fvc::makeRelative(phi, U);
+
+    if (overset)
+    {
+        const surfaceScalarField faceMask
+        (
+            localMin<scalar>(mesh).interpolate(cellMask)
+        );
+        phi *= faceMask;
+        phia *= faceMask;
+        phib *= faceMask;
+    }
+}

@@ -1,0 +1,82 @@
+/*---------------------------------------------------------------------------*\
+  overSedDyMFoam: two-phase sediment transport with moving rigid bodies
+  on OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of overSedDyMFoam.
+
+    overSedDyMFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See the file LICENSE.
+
+Description
+    Checked reading of scalar dictionary entries.  Each failure is a
+    FatalIOError that names the dictionary file, the keyword, the value read
+    and the valid range.
+
+SourceFiles
+    sedimentChecks.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sedimentChecks_H
+#define sedimentChecks_H
+
+#include "dictionary.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace sediment
+{
+
+//- Mandatory entry, must be > 0
+scalar readPositive(const dictionary& dict, const word& key);
+
+//- Optional entry, must be > 0 when present
+scalar readPositive(const dictionary& dict, const word& key, scalar deflt);
+
+//- Mandatory entry, must be >= 0
+scalar readNonNegative(const dictionary& dict, const word& key);
+
+//- Optional entry, must be >= 0 when present
+scalar readNonNegative(const dictionary& dict, const word& key, scalar deflt);
+
+//- Mandatory entry, must lie in the open interval (lower, upper)
+scalar readInOpenRange
+(
+    const dictionary& dict,
+    const word& key,
+    scalar lower,
+    scalar upper
+);
+
+//- Optional entry, must lie in the open interval (lower, upper)
+scalar readInOpenRange
+(
+    const dictionary& dict,
+    const word& key,
+    scalar lower,
+    scalar upper,
+    scalar deflt
+);
+
+//- FatalIOError: value of key is not in the stated range
+void badValue
+(
+    const dictionary& dict,
+    const word& key,
+    scalar value,
+    const string& validRange
+);
+
+} // End namespace sediment
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,47 @@
+/*---------------------------------------------------------------------------*\
+  overSedDyMFoam: two-phase sediment transport with moving rigid bodies
+  on OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of overSedDyMFoam.
+
+    overSedDyMFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See the file LICENSE.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sedimentPhase.H"
+#include "sedimentChecks.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sediment::phase::phase
+(
+    const dictionary& transportProperties,
+    const word& name,
+    const bool allowZeroViscosity
+)
+:
+    name_(name),
+    rho_("rho", dimDensity, Zero),
+    nu_("nu", dimViscosity, Zero),
+    d_("d", dimLength, Zero),
+    sF_(1),
+    hExp_(2.65)
+{
+    const dictionary& dict = transportProperties.subDict("phase" + name);
+
+    rho_.value() = readPositive(dict, "rho");
+    nu_.value() =
+        allowZeroViscosity
+      ? readNonNegative(dict, "nu")
+      : readPositive(dict, "nu");
+    d_.value() = readPositive(dict, "d");
+    sF_ = readPositive(dict, "sF", 1.0);
+    hExp_ = dict.lookupOrDefault<scalar>("hExp", 2.65);
+}
+
+
+// ************************************************************************* //
