@@ -31,6 +31,7 @@
         dimensionedScalar(dimArea/dimTime, Zero),
         pcorrTypes
     );
+    mesh.setFluxRequired(pcorr.name());
 
     // Overset: one calculated reference cell per zone
     labelList pcorrRefCells;

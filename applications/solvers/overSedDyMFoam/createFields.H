@@ -421,3 +421,6 @@ if (!sedimentPresent)
     Ua = Ub;
     phia = phib;
 }
+
+// Least-squares reconstruction of cell vectors from face fluxes
+fluxReconstructor reconstructFlux(mesh);

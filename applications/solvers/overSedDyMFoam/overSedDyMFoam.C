@@ -56,6 +56,7 @@ Description
 #include "interfacialDrag.H"
 #include "ppModel.H"
 #include "granularRheology.H"
+#include "fluxReconstructor.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -183,56 +183,68 @@
     // velocities below use the unrelaxed, conservative pressure gradient
     p_rbgh.relax();
 
-    // Phase fluxes and velocities.  The cell velocities add the face forces
-    // (pressure, gravity, particle pressure) reconstructed to the cells;
-    // where a phase velocity is fixed the wall takes the force, so its face
-    // does not contribute.
-    const auto wallForceFree =
-        [](const surfaceScalarField& forceFlux, const volVectorField& Uk)
-        {
-            tmp<surfaceScalarField> tflux(new surfaceScalarField(forceFlux));
-            surfaceScalarField::Boundary& bf = tflux.ref().boundaryFieldRef();
-            forAll(bf, patchi)
-            {
-                if (Uk.boundaryField()[patchi].fixesValue())
-                {
-                    bf[patchi] = Zero;
-                }
-            }
-            return tflux;
-        };
-
-    const surfaceScalarField pGradFluxb(-rAUbf/rhob*snGradpMagSf);
-    const volVectorField Ubstar
-    (
-        HbyAb + fvc::reconstruct(wallForceFree(pGradFluxb, Ub))
-    );
-
+    // Phase fluxes and velocities
     if (sedimentPresent)
     {
         phia = phiHbyA0a() - Dpa()*snGradpMagSf;
         phib = phiHbyA0b() - Dpb()*snGradpMagSf;
 
+        // Cell velocities: the face forces (pressure, gravity, particle
+        // pressure) per unit rAU reconstructed to the cells, as interFoam
+        // does, so that forces balanced on the faces stay balanced in the
+        // cells.  Where a phase velocity is fixed the wall takes the force.
+        const auto cellForce =
+            [&](const surfaceScalarField& forceFlux, const volVectorField& Uk)
+            {
+                surfaceScalarField wallFree(forceFlux);
+                forAll(wallFree.boundaryField(), patchi)
+                {
+                    if (Uk.boundaryField()[patchi].fixesValue())
+                    {
+                        wallFree.boundaryFieldRef()[patchi] = Zero;
+                    }
+                }
+                return reconstructFlux(wallFree);
+            };
+
         const volVectorField Uastar
         (
             HbyAa()
-          + fvc::reconstruct
-            (
-                wallForceFree
-                (
-                    surfaceScalarField
-                    (
-                        phiForcea() - rAUaf()/rhoa*snGradpMagSf
-                    ),
-                    Ua
-                )
-            )
+          + rAUa()
+           *cellForce(phiForcea()/rAUaf() - snGradpMagSf/rhoa, Ua)
+        );
+        const volVectorField Ubstar
+        (
+            HbyAb + rAUb*cellForce(-snGradpMagSf/rhob, Ub)
         );
 
         const volScalarField rDenom(1/(1 - couplea()*coupleb()));
 
         Ua = rDenom*(Uastar + couplea()*Ubstar);
         Ub = rDenom*(Ubstar + coupleb()*Uastar);
+
+        #include "setWallFluxes.H"
+        phi = alphaf*phia + betaf*phib;
+
+        // The mixture part of the cell velocities follows the conservative
+        // mixture flux (the face-momentum treatment of dense beds).  Drag
+        // does not damp the mixture mode, and in a packed bed where gravity
+        // and the particle-pressure gradient almost cancel, a checkerboard
+        // otherwise grows in the cell velocities.
+        const volVectorField dUmix
+        (
+            reconstructFlux(phi) - (alpha*Ua + beta*Ub)
+        );
+        Ua += dUmix;
+        Ub += dUmix;
+
+        if (overset)
+        {
+            Ua *= cellMask;
+            Ub *= cellMask;
+        }
+        Ua.correctBoundaryConditions();
+        Ub.correctBoundaryConditions();
 
         // Diffusivity of the implicit contact-pressure flux of the next
         // alpha equation: the sediment flux driven by -grad(p_c) when the
@@ -254,38 +266,11 @@
     }
     else
     {
-        phib = phiHbyAb + pGradFluxb;
-        Ub = Ubstar;
-    }
+        // Fluid only: the PIMPLE update of pimpleFoam
+        phib = phiHbyAb - rAUbf/rhob*snGradpMagSf;
+        Ub = HbyAb - rAUb*fvc::grad(p_rbgh)/rhob;
 
-    #include "setWallFluxes.H"
-
-    if (sedimentPresent)
-    {
-        phi = alphaf*phia + betaf*phib;
-
-        // The mixture part of the cell velocities follows the conservative
-        // mixture flux.  In a packed bed gravity and the particle-pressure
-        // gradient cancel face by face but not exactly in the reconstructed
-        // cell forces, and drag does not damp the mixture mode: without this
-        // a checkerboard grows in the cell velocities.
-        const volVectorField dUmix
-        (
-            fvc::reconstruct(phi) - (alpha*Ua + beta*Ub)
-        );
-        Ua += dUmix;
-        Ub += dUmix;
-
-        if (overset)
-        {
-            Ua *= cellMask;
-            Ub *= cellMask;
-        }
-        Ua.correctBoundaryConditions();
-        Ub.correctBoundaryConditions();
-    }
-    else
-    {
+        #include "setWallFluxes.H"
         phi = phib;
         phia = phib;
 

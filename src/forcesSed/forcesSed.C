@@ -1,0 +1,713 @@
+/*---------------------------------------------------------------------------*\
+  overSedDyMFoam: two-phase sediment transport with moving rigid bodies
+  on OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of overSedDyMFoam.
+
+    overSedDyMFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See the file LICENSE.
+
+\*---------------------------------------------------------------------------*/
+
+#include "forcesSed.H"
+#include "volFields.H"
+#include "fvcGrad.H"
+#include "IOdictionary.H"
+#include "processorPolyPatch.H"
+#include "sedimentChecks.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(forcesSed, 0);
+    addToRunTimeSelectionTable(functionObject, forcesSed, dictionary);
+}
+}
+
+
+const Foam::Enum<Foam::functionObjects::forcesSed::contribution>
+Foam::functionObjects::forcesSed::contributionNames
+({
+    { contribution::fluidPressure, "fluidPressure" },
+    { contribution::particlePressure, "particlePressure" },
+    { contribution::viscous, "viscous" },
+    { contribution::frictional, "frictional" },
+    { contribution::buoyancy, "buoyancy" },
+    { contribution::gravity, "gravity" },
+});
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::wordList Foam::functionObjects::forcesSed::patchNames() const
+{
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+
+    wordList names(patchIDs_.size());
+    forAll(patchIDs_, i)
+    {
+        names[i] = pbm[patchIDs_[i]].name();
+    }
+    return names;
+}
+
+
+void Foam::functionObjects::forcesSed::readPatches(const dictionary& dict)
+{
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+
+    const wordRes selection(dict.get<wordRes>("patches"));
+
+    // Each entry must select something: a misspelt body patch would
+    // otherwise silently give zero forces
+    wordList unmatched;
+    for (const wordRe& re : selection)
+    {
+        if (pbm.patchSet(wordRes(1, re), false, true).empty())
+        {
+            unmatched.append(re);
+        }
+    }
+
+    if (unmatched.size() || selection.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << type() << " " << name() << ": keyword 'patches' "
+            << selection << " in dictionary " << dict.name() << nl
+            << "    no patch matches " << unmatched << nl
+            << "    valid patch names: " << pbm.names() << nl
+            << "    valid patch groups: " << pbm.groupPatchIDs().sortedToc()
+            << nl << exit(FatalIOError);
+    }
+
+    // Processor patches are inter-processor faces, never body faces
+    labelHashSet ids(pbm.patchSet(selection, false, true));
+    forAll(pbm, patchi)
+    {
+        if (isA<processorPolyPatch>(pbm[patchi]))
+        {
+            ids.erase(patchi);
+        }
+    }
+
+    patchIDs_ = ids.sortedToc();
+}
+
+
+void Foam::functionObjects::forcesSed::readRhoFluid(const dictionary& dict)
+{
+    if (dict.found("rhoFluid"))
+    {
+        rhoFluid_ = sediment::readPositive(dict, "rhoFluid");
+        return;
+    }
+
+    const word tpName("transportProperties");
+
+    if (mesh_.foundObject<IOdictionary>(tpName))
+    {
+        const IOdictionary& tp = mesh_.lookupObject<IOdictionary>(tpName);
+        rhoFluid_ = sediment::readPositive(tp.subDict("phaseb"), "rho");
+        return;
+    }
+
+    IOobject io
+    (
+        tpName,
+        time_.constant(),
+        mesh_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+
+    if (!io.typeHeaderOk<IOdictionary>(true))
+    {
+        FatalIOErrorInFunction(dict)
+            << type() << " " << name() << ": no keyword 'rhoFluid' in "
+            << dict.name() << " and no " << io.objectPath()
+            << " to take phaseb/rho from" << nl
+            << exit(FatalIOError);
+    }
+
+    const IOdictionary tp(io);
+    rhoFluid_ = sediment::readPositive(tp.subDict("phaseb"), "rho");
+}
+
+
+template<class FieldType>
+const FieldType& Foam::functionObjects::forcesSed::lookupField
+(
+    const word& fieldName,
+    const word& keyword,
+    const dimensionSet& dims
+) const
+{
+    const FieldType* ptr = mesh_.findObject<FieldType>(fieldName);
+
+    if (!ptr)
+    {
+        FatalErrorInFunction
+            << type() << " " << name() << ": cannot find the "
+            << FieldType::typeName << " " << fieldName
+            << " (keyword '" << keyword << "') in the registry "
+            << mesh_.name() << nl
+            << "    available " << FieldType::typeName << "s: "
+            << mesh_.sortedNames<FieldType>() << nl
+            << exit(FatalError);
+    }
+
+    if (ptr->dimensions() != dims)
+    {
+        FatalErrorInFunction
+            << type() << " " << name() << ": field " << fieldName
+            << " (keyword '" << keyword << "') has dimensions "
+            << ptr->dimensions() << ", expected " << dims << nl
+            << exit(FatalError);
+    }
+
+    return *ptr;
+}
+
+
+const Foam::uniformDimensionedVectorField&
+Foam::functionObjects::forcesSed::gravitationalAcceleration()
+{
+    // Registered on the mesh (e.g. by postProcess) or on Time (the solvers'
+    // meshObjects::gravity); otherwise read once from constant/g
+    const uniformDimensionedVectorField* gp =
+        mesh_.findObject<uniformDimensionedVectorField>("g");
+
+    if (!gp)
+    {
+        gp = time_.findObject<uniformDimensionedVectorField>("g");
+    }
+
+    if (gp)
+    {
+        gPtr_.clear();
+    }
+    else
+    {
+        if (!gPtr_.valid())
+        {
+            IOobject io
+            (
+                "g",
+                time_.constant(),
+                mesh_,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE,
+                false
+            );
+
+            if (!io.typeHeaderOk<uniformDimensionedVectorField>(true))
+            {
+                FatalErrorInFunction
+                    << type() << " " << name() << ": no registered "
+                    << uniformDimensionedVectorField::typeName
+                    << " g and no file " << io.objectPath() << nl
+                    << exit(FatalError);
+            }
+
+            gPtr_.reset(new uniformDimensionedVectorField(io));
+        }
+
+        gp = gPtr_.get();
+    }
+
+    if (gp->dimensions() != dimAcceleration)
+    {
+        FatalErrorInFunction
+            << type() << " " << name() << ": g has dimensions "
+            << gp->dimensions() << ", expected " << dimAcceleration << nl
+            << exit(FatalError);
+    }
+
+    return *gp;
+}
+
+
+void Foam::functionObjects::forcesSed::writeFileHeader
+(
+    const word& title,
+    Ostream& os
+) const
+{
+    writeHeader(os, title + " on the body (Eqs. 17-22), " + type());
+    writeHeaderValue(os, "patches", patchNames());
+    writeHeaderValue(os, "CofR", CofR_);
+    writeHeaderValue(os, "rhoFluid", rhoFluid_);
+    if (mass_ > 0)
+    {
+        writeHeaderValue(os, "mass", mass_);
+    }
+    else if (rhoObject_ > 0)
+    {
+        writeHeaderValue(os, "rhoObject", rhoObject_);
+    }
+    else
+    {
+        writeHeaderValue(os, "gravity", word("none (no mass/rhoObject)"));
+    }
+
+    writeCommented(os, "Time");
+
+    const char* cmpts[] = {"_x", "_y", "_z"};
+
+    for (const char* cmpt : cmpts)
+    {
+        writeTabbed(os, word("total") + cmpt);
+    }
+
+    for (label ci = 0; ci < nContributions; ++ci)
+    {
+        const word& cName =
+            contributionNames[static_cast<contribution>(ci)];
+
+        for (const char* cmpt : cmpts)
+        {
+            writeTabbed(os, cName + cmpt);
+        }
+    }
+
+    os  << endl;
+}
+
+
+void Foam::functionObjects::forcesSed::createFiles()
+{
+    if (writeToFile() && Pstream::master() && !forceFilePtr_.valid())
+    {
+        forceFilePtr_ = createFile("force");
+        writeFileHeader("Force", forceFilePtr_());
+
+        momentFilePtr_ = createFile("moment");
+        writeFileHeader("Moment", momentFilePtr_());
+    }
+}
+
+
+void Foam::functionObjects::forcesSed::writeRow
+(
+    Ostream& os,
+    const FixedList<vector, nContributions>& values
+) const
+{
+    writeCurrentTime(os);
+
+    vector total(Zero);
+    for (const vector& v : values)
+    {
+        total += v;
+    }
+
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        os  << tab << total[d];
+    }
+
+    for (const vector& v : values)
+    {
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            os  << tab << v[d];
+        }
+    }
+
+    os  << endl;
+}
+
+
+void Foam::functionObjects::forcesSed::logValues
+(
+    const word& title,
+    const FixedList<vector, nContributions>& values
+) const
+{
+    vector total(Zero);
+    for (const vector& v : values)
+    {
+        total += v;
+    }
+
+    Log << "    Sum of " << title.c_str() << nl
+        << "        total            : " << total << nl;
+
+    for (label ci = 0; ci < nContributions; ++ci)
+    {
+        const word& cName =
+            contributionNames[static_cast<contribution>(ci)];
+
+        Log << "        " << cName.c_str()
+            << std::string(17 - cName.size(), ' ').c_str() << ": "
+            << values[ci] << nl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::forcesSed::forcesSed
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict,
+    bool log
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    writeFile(mesh_, name),
+    logDefault_(log),
+    patchIDs_(),
+    CofR_(Zero),
+    rhoFluid_(0),
+    mass_(-1),
+    rhoObject_(-1),
+    pName_("p_rbgh"),
+    pSName_("pS"),
+    UaName_("U.a"),
+    UbName_("U.b"),
+    muEffName_("muEff"),
+    muFraName_("muFra"),
+    force_(Zero),
+    moment_(Zero),
+    V_(0),
+    centroid_(Zero),
+    gPtr_(),
+    closureWarned_(false),
+    forceFilePtr_(),
+    momentFilePtr_()
+{
+    read(dict);
+}
+
+
+Foam::functionObjects::forcesSed::forcesSed
+(
+    const word& name,
+    const objectRegistry& obr,
+    const dictionary& dict,
+    bool log
+)
+:
+    fvMeshFunctionObject(name, obr, dict),
+    writeFile(mesh_, name),
+    logDefault_(log),
+    patchIDs_(),
+    CofR_(Zero),
+    rhoFluid_(0),
+    mass_(-1),
+    rhoObject_(-1),
+    pName_("p_rbgh"),
+    pSName_("pS"),
+    UaName_("U.a"),
+    UbName_("U.b"),
+    muEffName_("muEff"),
+    muFraName_("muFra"),
+    force_(Zero),
+    moment_(Zero),
+    V_(0),
+    centroid_(Zero),
+    gPtr_(),
+    closureWarned_(false),
+    forceFilePtr_(),
+    momentFilePtr_()
+{
+    read(dict);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::vector Foam::functionObjects::forcesSed::forceTotal() const
+{
+    vector total(Zero);
+    for (const vector& f : force_)
+    {
+        total += f;
+    }
+    return total;
+}
+
+
+Foam::vector Foam::functionObjects::forcesSed::momentTotal() const
+{
+    vector total(Zero);
+    for (const vector& m : moment_)
+    {
+        total += m;
+    }
+    return total;
+}
+
+
+bool Foam::functionObjects::forcesSed::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+    writeFile::read(dict);
+
+    log = dict.lookupOrDefault<bool>("log", logDefault_);
+
+    readPatches(dict);
+
+    CofR_ = dict.get<point>("CofR");
+
+    dict.readIfPresent("p", pName_);
+    dict.readIfPresent("pS", pSName_);
+    dict.readIfPresent("Ua", UaName_);
+    dict.readIfPresent("Ub", UbName_);
+    dict.readIfPresent("muEff", muEffName_);
+    dict.readIfPresent("muFra", muFraName_);
+
+    readRhoFluid(dict);
+
+    // Body weight (Eq. 22): at most one of mass and rhoObject
+    if (dict.found("mass") && dict.found("rhoObject"))
+    {
+        FatalIOErrorInFunction(dict)
+            << type() << " " << name() << ": give either 'mass' or"
+            << " 'rhoObject' in " << dict.name() << ", not both" << nl
+            << exit(FatalIOError);
+    }
+    mass_ = sediment::readPositive(dict, "mass", -1);
+    rhoObject_ = sediment::readPositive(dict, "rhoObject", -1);
+
+    Log << type() << " " << name() << ":" << nl
+        << "    patches   : "
+        << patchNames() << nl
+        << "    CofR      : " << CofR_ << nl
+        << "    rhoFluid  : " << rhoFluid_ << nl;
+
+    if (mass_ > 0)
+    {
+        Log << "    mass      : " << mass_ << nl;
+    }
+    else if (rhoObject_ > 0)
+    {
+        Log << "    rhoObject : " << rhoObject_ << nl;
+    }
+    else
+    {
+        Log << "    no mass or rhoObject: gravity contribution is zero" << nl;
+    }
+
+    Log << "    fields    : p " << pName_ << ", pS " << pSName_
+        << ", Ua " << UaName_ << ", Ub " << UbName_
+        << ", muEff " << muEffName_ << ", muFra " << muFraName_
+        << nl << endl;
+
+    return true;
+}
+
+
+void Foam::functionObjects::forcesSed::calcForcesMoment()
+{
+    const volScalarField& p =
+        lookupField<volScalarField>(pName_, "p", dimPressure);
+    const volScalarField& pS =
+        lookupField<volScalarField>(pSName_, "pS", dimPressure);
+    const volVectorField& Ua =
+        lookupField<volVectorField>(UaName_, "Ua", dimVelocity);
+    const volVectorField& Ub =
+        lookupField<volVectorField>(UbName_, "Ub", dimVelocity);
+    const volScalarField& muEff =
+        lookupField<volScalarField>(muEffName_, "muEff", dimDynamicViscosity);
+    const volScalarField& muFra =
+        lookupField<volScalarField>(muFraName_, "muFra", dimDynamicViscosity);
+
+    const vector g(gravitationalAcceleration().value());
+
+    const surfaceVectorField::Boundary& Sfb = mesh_.Sf().boundaryField();
+    const surfaceVectorField::Boundary& Cfb = mesh_.Cf().boundaryField();
+
+    // Geometric directions: mask 1 (geometric) or 0 (empty)
+    const Vector<label>& geomD = mesh_.geometricD();
+    vector mask(Zero);
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        mask[d] = (geomD[d] > 0 ? 1 : 0);
+    }
+    const scalar nD = mesh_.nGeometricD();
+
+
+    // Reference point x0: area-weighted patch centre (limits round-off and
+    // gives the coordinate of the empty direction); closure sum of Sf
+    scalar sumA = 0;
+    vector sumACf(Zero);
+    vector sumSf(Zero);
+
+    for (const label patchi : patchIDs_)
+    {
+        const scalarField magSf(mag(Sfb[patchi]));
+        sumA += sum(magSf);
+        sumACf += sum(magSf*Cfb[patchi]);
+        sumSf += sum(Sfb[patchi]);
+    }
+
+    reduce(sumA, sumOp<scalar>());
+    reduce(sumACf, sumOp<vector>());
+    reduce(sumSf, sumOp<vector>());
+
+    const point x0(sumA > 0 ? point(sumACf/sumA) : point(Zero));
+
+
+    // Velocity gradients: the patch values of fvc::grad are used
+    tmp<volTensorField> tgradUa(fvc::grad(Ua));
+    tmp<volTensorField> tgradUb(fvc::grad(Ub));
+    const volTensorField::Boundary& gradUab = tgradUa().boundaryField();
+    const volTensorField::Boundary& gradUbb = tgradUb().boundaryField();
+
+    // Local sums: forces 0-3, moments 4-7 (surface contributions, in the
+    // order of contribution), first moment of volume 8, volume 9
+    vectorField sums(10, Zero);
+
+    for (const label patchi : patchIDs_)
+    {
+        const vectorField& Sf = Sfb[patchi];
+        const vectorField& Cf = Cfb[patchi];
+
+        const vectorField Md(Cf - CofR_);
+
+        // Eq. 17: excess pore pressure
+        const vectorField fF(Sf*p.boundaryField()[patchi]);
+
+        // Eq. 18: particle pressure
+        const vectorField fP(Sf*pS.boundaryField()[patchi]);
+
+        // Eq. 19: fluid viscous stress tau_b = -muEff dev(twoSymm(grad(U.b)))
+        const vectorField fV
+        (
+            Sf
+          & (
+              - muEff.boundaryField()[patchi]
+               *dev(twoSymm(gradUbb[patchi]))
+            )
+        );
+
+        // Eq. 20: frictional stress tau_a = -muFra dev(twoSymm(grad(U.a)))
+        const vectorField fS
+        (
+            Sf
+          & (
+              - muFra.boundaryField()[patchi]
+               *dev(twoSymm(gradUab[patchi]))
+            )
+        );
+
+        sums[0] += sum(fF);
+        sums[1] += sum(fP);
+        sums[2] += sum(fV);
+        sums[3] += sum(fS);
+
+        sums[4] += sum(Md ^ fF);
+        sums[5] += sum(Md ^ fP);
+        sums[6] += sum(Md ^ fV);
+        sums[7] += sum(Md ^ fS);
+
+        // Divergence theorem in the geometric directions (Sf points into
+        // the body, hence the sign applied below)
+        const vectorField r(Cf - x0);
+        const scalarField rgSf(cmptMultiply(r, mask) & Sf);
+
+        sums[8] += sum(r*rgSf);
+        sums[9].x() += sum(rgSf);
+    }
+
+    reduce(sums, sumOp<vectorField>());
+
+    for (label ci = 0; ci < 4; ++ci)
+    {
+        force_[ci] = sums[ci];
+        moment_[ci] = sums[ci + 4];
+    }
+
+    V_ = -sums[9].x()/nD;
+
+    centroid_ = x0;
+    if (mag(V_) > VSMALL)
+    {
+        const vector dx(-sums[8]/((nD + 1)*V_));
+        centroid_ += cmptMultiply(dx, mask);
+    }
+
+    if (!closureWarned_ && sumA > 0)
+    {
+        const scalar openness = mag(cmptMultiply(sumSf, mask))/sumA;
+
+        if (openness > 1e-8 || V_ <= 0)
+        {
+            WarningInFunction
+                << type() << " " << name() << ": the patches "
+                << patchNames()
+                << " do not enclose a body (|sum Sf|/sum|Sf| = " << openness
+                << ", V = " << V_ << "): volume, centroid, buoyancy and"
+                << " gravity are not meaningful" << endl;
+
+            closureWarned_ = true;
+        }
+    }
+
+    const vector Mc(centroid_ - CofR_);
+
+    // Eq. 21: buoyancy
+    const label ib = static_cast<label>(contribution::buoyancy);
+    force_[ib] = -rhoFluid_*g*V_;
+    moment_[ib] = Mc ^ force_[ib];
+
+    // Eq. 22: weight
+    const label ig = static_cast<label>(contribution::gravity);
+    scalar mass = 0;
+    if (mass_ > 0)
+    {
+        mass = mass_;
+    }
+    else if (rhoObject_ > 0)
+    {
+        mass = rhoObject_*V_;
+    }
+    force_[ig] = mass*g;
+    moment_[ig] = Mc ^ force_[ig];
+}
+
+
+bool Foam::functionObjects::forcesSed::execute()
+{
+    calcForcesMoment();
+
+    setResult("forceTotal", forceTotal());
+    setResult("momentTotal", momentTotal());
+    setResult("bodyVolume", V_);
+    setResult("bodyCentroid", centroid_);
+
+    return true;
+}
+
+
+bool Foam::functionObjects::forcesSed::write()
+{
+    Log << type() << " " << name() << " write:" << nl;
+    logValues("forces", force_);
+    logValues("moments", moment_);
+    Log << "    body volume      : " << V_ << nl
+        << "    body centroid    : " << centroid_ << nl << endl;
+
+    if (Pstream::master() && writeToFile())
+    {
+        createFiles();
+        writeRow(forceFilePtr_(), force_);
+        writeRow(momentFilePtr_(), moment_);
+    }
+
+    return true;
+}
+
+
+// ************************************************************************* //

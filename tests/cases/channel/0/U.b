@@ -1,0 +1,17 @@
+FoamFile
+{
+    version     2.0;
+    format      ascii;
+    class       volVectorField;
+    object      U.b;
+}
+
+dimensions      [0 1 -1 0 0 0 0];
+internalField   uniform (0 0 0);
+boundaryField
+{
+    inlet           { type zeroGradient; }
+    outlet          { type zeroGradient; }
+    walls           { type noSlip; }
+    frontAndBack    { type empty; }
+}

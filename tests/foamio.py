@@ -1,0 +1,67 @@
+"""Minimal reading and writing of OpenFOAM ASCII files for the tests."""
+
+import pathlib
+import re
+
+import numpy as np
+
+HEADER = """FoamFile
+{{
+    version     2.0;
+    format      ascii;
+    class       {cls};
+    object      {obj};
+}}
+"""
+
+
+def _internal_field_text(text):
+    match = re.search(r"internalField\s+", text)
+    if not match:
+        raise ValueError("no internalField")
+    return text[match.end():]
+
+
+def read_internal(path, ncells=None):
+    """internalField of a volScalarField/volVectorField as a numpy array
+    (uniform values are expanded when ncells is given)."""
+    text = _internal_field_text(pathlib.Path(path).read_text())
+    if text.startswith("uniform"):
+        value = text[len("uniform"):].split(";")[0].strip()
+        if value.startswith("("):
+            arr = np.array([float(v) for v in value.strip("()").split()])
+            return np.tile(arr, (ncells or 1, 1))
+        return np.full(ncells or 1, float(value))
+    match = re.match(r"nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", text)
+    kind, n = match.group(1), int(match.group(2))
+    body = text[match.end():]
+    if kind == "scalar":
+        return np.array(body.split(None, n)[:n], dtype=float)
+    vectors = re.findall(r"\(([^()]*)\)", body)[:n]
+    return np.array([[float(x) for x in v.split()] for v in vectors])
+
+
+def read_columns(path):
+    """Whitespace columns of an OpenFOAM postProcessing .dat file (comment
+    lines start with '#'; brackets are ignored)."""
+    rows = []
+    for line in pathlib.Path(path).read_text().splitlines():
+        if not line.strip() or line.startswith("#"):
+            continue
+        rows.append([float(v) for v in line.replace("(", " ")
+                     .replace(")", " ").split()])
+    return np.array(rows)
+
+
+def write_dict(path, obj, body, cls="dictionary"):
+    """Write an OpenFOAM dictionary file with a standard header."""
+    path = pathlib.Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(HEADER.format(cls=cls, obj=obj) + body + "\n")
+
+
+def latest_time(case):
+    """Name of the latest numeric time directory of a case."""
+    times = [p.name for p in pathlib.Path(case).iterdir()
+             if p.is_dir() and re.fullmatch(r"[0-9.eE+-]+", p.name)]
+    return max(times, key=float)
