@@ -13,6 +13,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "forcesSed.H"
+#include "rigidBodyGeometry.H"
 #include "volFields.H"
 #include "fvcGrad.H"
 #include "IOdictionary.H"
@@ -528,37 +529,6 @@ void Foam::functionObjects::forcesSed::calcForcesMoment()
     const surfaceVectorField::Boundary& Sfb = mesh_.Sf().boundaryField();
     const surfaceVectorField::Boundary& Cfb = mesh_.Cf().boundaryField();
 
-    // Geometric directions: mask 1 (geometric) or 0 (empty)
-    const Vector<label>& geomD = mesh_.geometricD();
-    vector mask(Zero);
-    for (direction d = 0; d < vector::nComponents; ++d)
-    {
-        mask[d] = (geomD[d] > 0 ? 1 : 0);
-    }
-    const scalar nD = mesh_.nGeometricD();
-
-
-    // Reference point x0: area-weighted patch centre (limits round-off and
-    // gives the coordinate of the empty direction); closure sum of Sf
-    scalar sumA = 0;
-    vector sumACf(Zero);
-    vector sumSf(Zero);
-
-    for (const label patchi : patchIDs_)
-    {
-        const scalarField magSf(mag(Sfb[patchi]));
-        sumA += sum(magSf);
-        sumACf += sum(magSf*Cfb[patchi]);
-        sumSf += sum(Sfb[patchi]);
-    }
-
-    reduce(sumA, sumOp<scalar>());
-    reduce(sumACf, sumOp<vector>());
-    reduce(sumSf, sumOp<vector>());
-
-    const point x0(sumA > 0 ? point(sumACf/sumA) : point(Zero));
-
-
     // Velocity gradients: the patch values of fvc::grad are used
     tmp<volTensorField> tgradUa(fvc::grad(Ua));
     tmp<volTensorField> tgradUb(fvc::grad(Ub));
@@ -566,8 +536,8 @@ void Foam::functionObjects::forcesSed::calcForcesMoment()
     const volTensorField::Boundary& gradUbb = tgradUb().boundaryField();
 
     // Local sums: forces 0-3, moments 4-7 (surface contributions, in the
-    // order of contribution), first moment of volume 8, volume 9
-    vectorField sums(10, Zero);
+    // order of contribution)
+    vectorField sums(8, Zero);
 
     for (const label patchi : patchIDs_)
     {
@@ -611,14 +581,6 @@ void Foam::functionObjects::forcesSed::calcForcesMoment()
         sums[5] += sum(Md ^ fP);
         sums[6] += sum(Md ^ fV);
         sums[7] += sum(Md ^ fS);
-
-        // Divergence theorem in the geometric directions (Sf points into
-        // the body, hence the sign applied below)
-        const vectorField r(Cf - x0);
-        const scalarField rgSf(cmptMultiply(r, mask) & Sf);
-
-        sums[8] += sum(r*rgSf);
-        sums[9].x() += sum(rgSf);
     }
 
     reduce(sums, sumOp<vectorField>());
@@ -629,30 +591,20 @@ void Foam::functionObjects::forcesSed::calcForcesMoment()
         moment_[ci] = sums[ci + 4];
     }
 
-    V_ = -sums[9].x()/nD;
+    // Volume and centroid of the body (divergence theorem)
+    const rigidBodyGeometry body(mesh_, patchIDs_);
+    V_ = body.volume();
+    centroid_ = body.centroid();
 
-    centroid_ = x0;
-    if (mag(V_) > VSMALL)
+    if (!closureWarned_ && !body.closed())
     {
-        const vector dx(-sums[8]/((nD + 1)*V_));
-        centroid_ += cmptMultiply(dx, mask);
-    }
+        WarningInFunction
+            << type() << " " << name() << ": the patches " << patchNames()
+            << " do not enclose a body (|sum Sf|/sum|Sf| = "
+            << body.openness() << ", V = " << V_ << "): volume, centroid,"
+            << " buoyancy and gravity are not meaningful" << endl;
 
-    if (!closureWarned_ && sumA > 0)
-    {
-        const scalar openness = mag(cmptMultiply(sumSf, mask))/sumA;
-
-        if (openness > 1e-8 || V_ <= 0)
-        {
-            WarningInFunction
-                << type() << " " << name() << ": the patches "
-                << patchNames()
-                << " do not enclose a body (|sum Sf|/sum|Sf| = " << openness
-                << ", V = " << V_ << "): volume, centroid, buoyancy and"
-                << " gravity are not meaningful" << endl;
-
-            closureWarned_ = true;
-        }
+        closureWarned_ = true;
     }
 
     const vector Mc(centroid_ - CofR_);

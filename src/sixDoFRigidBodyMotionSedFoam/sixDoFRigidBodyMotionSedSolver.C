@@ -1,0 +1,540 @@
+/*---------------------------------------------------------------------------*\
+  overSedDyMFoam: two-phase sediment transport with moving rigid bodies
+  on OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of overSedDyMFoam.
+
+    overSedDyMFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See the file LICENSE.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sixDoFRigidBodyMotionSedSolver.H"
+#include "addToRunTimeSelectionTable.H"
+#include "polyMesh.H"
+#include "pointPatchDist.H"
+#include "pointConstraints.H"
+#include "uniformDimensionedFields.H"
+#include "forcesSed.H"
+#include "rigidBodyGeometry.H"
+#include "sedimentChecks.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(sixDoFRigidBodyMotionSedSolver, 0);
+
+    addToRunTimeSelectionTable
+    (
+        motionSolver,
+        sixDoFRigidBodyMotionSedSolver,
+        dictionary
+    );
+
+    // Overwrites the entry of OpenFOAM's sixDoFRigidBodyMotionSolver (its
+    // library is loaded first, as a dependency of this one)
+    addRemovableNamedToRunTimeSelectionTable
+    (
+        motionSolver,
+        sixDoFRigidBodyMotionSedSolver,
+        dictionary,
+        sixDoFRigidBodyMotion
+    );
+}
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// The motion state of a restart (uniform/sixDoFRigidBodyMotionState), or
+// the coefficients themselves at the start
+Foam::dictionary initialState
+(
+    const Foam::polyMesh& mesh,
+    const Foam::dictionary& coeffs
+)
+{
+    using namespace Foam;
+
+    IOobject io
+    (
+        "sixDoFRigidBodyMotionState",
+        mesh.time().timeName(),
+        "uniform",
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::NO_WRITE,
+        false
+    );
+
+    if (io.typeHeaderOk<IOdictionary>(true))
+    {
+        return IOdictionary(io);
+    }
+
+    return coeffs;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::dictionary Foam::sixDoFRigidBodyMotionSedSolver::bodyCoefficients
+(
+    const polyMesh& mesh,
+    const dictionary& coeffs
+)
+{
+    // Every entry of 'patches' must match a patch
+    const wordRes patches(coeffs.get<wordRes>("patches"));
+    for (const wordRe& patchName : patches)
+    {
+        if (mesh.boundaryMesh().patchSet(wordRes(1, patchName), false).empty())
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "Patch '" << patchName << "' in 'patches' of "
+                << coeffs.name() << " matches no patch of the mesh." << nl
+                << "    Valid patches: "
+                << flatOutput(mesh.boundaryMesh().names()) << nl
+                << exit(FatalIOError);
+        }
+    }
+
+    if (!coeffs.found("rhoObject"))
+    {
+        return coeffs;
+    }
+
+    if (coeffs.found("mass"))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Both 'mass' and 'rhoObject' given in " << coeffs.name() << nl
+            << "    valid: one of them (rhoObject: mass = rhoObject V)" << nl
+            << exit(FatalIOError);
+    }
+
+    const scalar rhoObject = sediment::readPositive(coeffs, "rhoObject");
+
+    const labelList patchIDs
+    (
+        mesh.boundaryMesh().patchSet(patches).sortedToc()
+    );
+    const rigidBodyGeometry body(mesh, patchIDs);
+
+    if (!body.closed())
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "'rhoObject' needs 'patches' that enclose the body, in "
+            << coeffs.name() << ": |sum Sf|/sum|Sf| = " << body.openness()
+            << ", V = " << body.volume() << nl << exit(FatalIOError);
+    }
+
+    dictionary dict(coeffs);
+    dict.set("mass", rhoObject*body.volume());
+
+    if (!dict.found("centreOfMass"))
+    {
+        dict.set("centreOfMass", body.centroid());
+    }
+
+    if (!dict.found("momentOfInertia"))
+    {
+        const symmTensor J(body.inertia(rhoObject));
+        const scalar offDiagonal =
+            max(max(mag(J.xy()), mag(J.xz())), mag(J.yz()));
+
+        if (offDiagonal <= 1e-10*cmptMax(cmptMag(J)))
+        {
+            dict.set("momentOfInertia", diagTensor(J.xx(), J.yy(), J.zz()));
+        }
+        else
+        {
+            // Principal axes: the orientation maps them to the global frame
+            const vector lambda(eigenValues(J));
+            tensor Q(eigenVectors(J).T());
+            if (det(Q) < 0)
+            {
+                Q = -Q;
+            }
+            dict.set("momentOfInertia", diagTensor(lambda.x(), lambda.y(), lambda.z()));
+            dict.set("orientation", Q);
+        }
+    }
+
+    Info<< "Body from the geometry of " << flatOutput(patchIDs) << ": volume "
+        << body.volume() << ", mass " << dict.get<scalar>("mass")
+        << ", centre of mass " << dict.get<vector>("centreOfMass")
+        << ", moment of inertia " << dict.get<diagTensor>("momentOfInertia")
+        << endl;
+
+    return dict;
+}
+
+
+void Foam::sixDoFRigidBodyMotionSedSolver::checkCoefficients() const
+{
+    const dictionary& coeffs = coeffDict();
+
+    if (!(innerDistance_ >= 0 && outerDistance_ > innerDistance_))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Inconsistent 'innerDistance' " << innerDistance_
+            << " and 'outerDistance' " << outerDistance_ << " in "
+            << coeffs.name() << nl
+            << "    valid: 0 <= innerDistance < outerDistance" << nl
+            << exit(FatalIOError);
+    }
+
+    // Body density implied by the mass, against the enclosed volume: a
+    // buoyancy-reduced mass shows up as a body lighter than the fluid
+    const rigidBodyGeometry body
+    (
+        mesh(),
+        mesh().boundaryMesh().patchSet(patches_).sortedToc()
+    );
+    if (body.closed())
+    {
+        Info<< "Body volume from the patches " << body.volume()
+            << ", density implied by the mass " << motion_.mass()/body.volume()
+            << endl;
+    }
+
+    if (!(motion_.mass() > 0))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Invalid 'mass' " << motion_.mass() << " in " << coeffs.name()
+            << nl << "    valid: mass > 0 (the real mass of the body)" << nl
+            << exit(FatalIOError);
+    }
+
+    const diagTensor& J = motion_.momentOfInertia();
+    if (!(J.xx() > 0 && J.yy() > 0 && J.zz() > 0))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Invalid 'momentOfInertia' " << J << " in " << coeffs.name()
+            << nl << "    valid: all three principal moments > 0" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::sixDoFRigidBodyMotionSedSolver::calcScale()
+{
+    const pointMesh& pMesh = pointMesh::New(mesh());
+
+    const pointPatchDist pDist
+    (
+        pMesh,
+        mesh().boundaryMesh().patchSet(patches_),
+        points0()
+    );
+
+    // Linear from 1 at innerDistance to 0 at outerDistance, then smoothed
+    // to a cosine so that the deformation starts and ends gently
+    scalarField& s = scale_.primitiveFieldRef();
+    forAll(s, pointi)
+    {
+        const scalar linear =
+            min
+            (
+                max
+                (
+                    (outerDistance_ - pDist[pointi])
+                   /(outerDistance_ - innerDistance_),
+                    scalar(0)
+                ),
+                scalar(1)
+            );
+
+        s[pointi] =
+            0.5 - 0.5*Foam::cos(linear*constant::mathematical::pi);
+    }
+
+    pointConstraints::New(pMesh).constrain(scale_);
+}
+
+
+Foam::vector Foam::sixDoFRigidBodyMotionSedSolver::gravity() const
+{
+    const Time& runTime = mesh().time();
+
+    if (runTime.foundObject<uniformDimensionedVectorField>("g"))
+    {
+        return runTime.lookupObject<uniformDimensionedVectorField>("g").value();
+    }
+    if (mesh().foundObject<uniformDimensionedVectorField>("g"))
+    {
+        return mesh().lookupObject<uniformDimensionedVectorField>("g").value();
+    }
+
+    return coeffDict().lookupOrDefault<vector>("g", Zero);
+}
+
+
+void Foam::sixDoFRigidBodyMotionSedSolver::writeState()
+{
+    if (!stateToWrite_ || !writeToFile() || !Pstream::master())
+    {
+        stateToWrite_ = false;
+        return;
+    }
+
+    if (!filePtr_.valid())
+    {
+        resetFile("state");
+        OFstream& os = file();
+        functionObjects::writeFile::writeHeader
+        (
+            os,
+            "6-DoF body state after each time step"
+        );
+        writeHeaderValue(os, "mass", motion_.mass());
+        writeCommented(os, "Time");
+        for
+        (
+            const char* column
+          : {
+                "centreOfMass_x", "centreOfMass_y", "centreOfMass_z",
+                "velocity_x", "velocity_y", "velocity_z",
+                "omega_x", "omega_y", "omega_z",
+                "force_x", "force_y", "force_z",
+                "moment_x", "moment_y", "moment_z"
+            }
+        )
+        {
+            writeTabbed(os, column);
+        }
+        os  << endl;
+    }
+
+    OFstream& os = file();
+    os  << lastTimeValue_;
+    const point CofM(motion_.centreOfMass());
+    const vector omega(motion_.omega());
+    for (const vector& v : {CofM, motion_.v(), omega, lastForce_, lastMoment_})
+    {
+        os  << tab << v.x() << tab << v.y() << tab << v.z();
+    }
+    os  << endl;
+
+    stateToWrite_ = false;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sixDoFRigidBodyMotionSedSolver::sixDoFRigidBodyMotionSedSolver
+(
+    const polyMesh& mesh,
+    const IOdictionary& dict
+)
+:
+    // The coefficients keep the stock name, sixDoFRigidBodyMotionCoeffs
+    displacementMotionSolver(mesh, dict, "sixDoFRigidBodyMotion"),
+    functionObjects::writeFile
+    (
+        mesh,
+        "sixDoFRigidBodyMotion",
+        "state",
+        coeffDict().lookupOrDefault("writeState", true)
+    ),
+    bodyDict_(bodyCoefficients(mesh, coeffDict())),
+    motion_(bodyDict_, initialState(mesh, bodyDict_), mesh.time()),
+    patches_(coeffDict().get<wordRes>("patches")),
+    innerDistance_(coeffDict().get<scalar>("innerDistance")),
+    outerDistance_(coeffDict().get<scalar>("outerDistance")),
+    test_(coeffDict().lookupOrDefault("test", false)),
+    forcesDict_(coeffDict().subOrEmptyDict("forces")),
+    scale_
+    (
+        IOobject
+        (
+            "motionScale",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        pointMesh::New(mesh),
+        dimensionedScalar(dimless, Zero)
+    ),
+    curTimeIndex_(-1),
+    CofGvelocity_(coeffDict().lookupOrDefault<word>("CofGvelocity", "none")),
+    lastForce_(Zero),
+    lastMoment_(Zero),
+    lastTimeValue_(mesh.time().value()),
+    stateToWrite_(false)
+{
+    checkCoefficients();
+    calcScale();
+
+    Info<< "Motion solver " << typeName
+        << " (fluid and granular forces of forcesSed on "
+        << flatOutput(patches_) << "), mass " << motion_.mass() << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * //
+
+Foam::sixDoFRigidBodyMotionSedSolver::~sixDoFRigidBodyMotionSedSolver()
+{
+    writeState();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::pointField>
+Foam::sixDoFRigidBodyMotionSedSolver::curPoints() const
+{
+    tmp<pointField> tnewPoints
+    (
+        points0() + pointDisplacement_.primitiveField()
+    );
+
+    if (moveAllCells())
+    {
+        return tnewPoints;
+    }
+
+    // Only the points of the selected cell zone move
+    tmp<pointField> tpoints(new pointField(mesh().points()));
+    UIndirectList<point>(tpoints.ref(), pointIDs()) =
+        pointField(tnewPoints(), pointIDs());
+
+    return tpoints;
+}
+
+
+void Foam::sixDoFRigidBodyMotionSedSolver::solve()
+{
+    const Time& runTime = mesh().time();
+
+    if (mesh().nPoints() != points0().size())
+    {
+        FatalErrorInFunction
+            << "The number of mesh points changed: " << points0().size()
+            << " in constant/polyMesh, " << mesh().nPoints() << " now"
+            << exit(FatalError);
+    }
+
+    // A new time step starts from the state at the end of the last one;
+    // further calls within the step (outer correctors) restart from it
+    const bool firstIter = (curTimeIndex_ != runTime.timeIndex());
+    if (firstIter)
+    {
+        writeState();
+        motion_.newTime();
+        curTimeIndex_ = runTime.timeIndex();
+    }
+
+    const vector g(gravity());
+    const scalar m = motion_.mass();
+
+    // Weight of the body (Eq. 22) with its real mass, at the centre of mass
+    vector F(m*g);
+    vector M(m*(motion_.momentArm() ^ g));
+
+    if (!test_)
+    {
+        // Eqs. 17-21 about the current centre of rotation
+        dictionary dict(forcesDict_);
+        dict.set("type", functionObjects::forcesSed::typeName);
+        dict.set("patches", patches_);
+        dict.set("CofR", motion_.centreOfRotation());
+        dict.set("log", false);
+        dict.set("writeToFile", false);
+
+        functionObjects::forcesSed forces("forcesSed", db(), dict, false);
+        forces.calcForcesMoment();
+
+        F += forces.forceTotal();
+        M += forces.momentTotal();
+    }
+
+    motion_.update
+    (
+        firstIter,
+        F,
+        M,
+        runTime.deltaTValue(),
+        runTime.deltaT0Value()
+    );
+
+    lastForce_ = F;
+    lastMoment_ = M;
+    lastTimeValue_ = runTime.value();
+    stateToWrite_ = true;
+
+    if (CofGvelocity_ != "none")
+    {
+        uniformDimensionedVectorField& velocity =
+            runTime.lookupObjectRef<uniformDimensionedVectorField>
+            (
+                CofGvelocity_
+            );
+        velocity = motion_.v();
+    }
+
+    // Points follow the body with the SLERP weights
+    pointDisplacement_.primitiveFieldRef() =
+        motion_.transform(points0(), scale_) - points0();
+
+    pointConstraints::New
+    (
+        pointDisplacement_.mesh()
+    ).constrainDisplacement(pointDisplacement_);
+}
+
+
+bool Foam::sixDoFRigidBodyMotionSedSolver::writeObject
+(
+    IOstream::streamFormat fmt,
+    IOstream::versionNumber ver,
+    IOstream::compressionType cmp,
+    const bool valid
+) const
+{
+    IOdictionary state
+    (
+        IOobject
+        (
+            "sixDoFRigidBodyMotionState",
+            mesh().time().timeName(),
+            "uniform",
+            mesh(),
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+
+    motion_.state().write(state);
+
+    return state.regIOobject::writeObject(fmt, ver, cmp, valid);
+}
+
+
+bool Foam::sixDoFRigidBodyMotionSedSolver::read()
+{
+    if (displacementMotionSolver::read())
+    {
+        bodyDict_ = bodyCoefficients(mesh(), coeffDict());
+        motion_.read(bodyDict_);
+        return true;
+    }
+
+    return false;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,283 @@
+/*---------------------------------------------------------------------------*\
+  overSedDyMFoam: two-phase sediment transport with moving rigid bodies
+  on OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of overSedDyMFoam.
+
+    overSedDyMFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See the file LICENSE.
+
+Class
+    Foam::sixDoFRigidBodyMotionSedSolver
+
+Group
+    grpMeshMotionSolvers
+
+Description
+    6-DoF rigid-body mesh motion driven by the fluid and granular forces of
+    the two-phase sediment model (paper Sec. 2.3, Eqs. 17-26).
+
+    The rigid body is OpenFOAM's own sixDoFRigidBodyMotion (linked from
+    libsixDoFRigidBodyMotion: restraints, constraints, the Newmark,
+    CrankNicolson and symplectic solvers, acceleration relaxation and
+    damping, the restart state in \<time\>/uniform/).  This class only
+    supplies the force: at every call the forcesSed function object
+    integrates over the body patches the excess pore pressure (Eq. 17), the
+    particle pressure (Eq. 18), the fluid viscous stress (Eq. 19), the
+    frictional stress (Eq. 20) and the buoyancy (Eq. 21, rho^f of
+    transportProperties times the patch-enclosed volume), and the weight of
+    the body m g (Eq. 22) is added with the real mass m of the coefficient
+    dictionary, as the stock solver does, so that Eq. 23 reads
+    F = f_f + f_p + f_nu + f_fric + f_b + m g = m a.
+    Give the body's real mass: the buoyancy is a force here (the sedFoam
+    tutorials' buoyancy-reduced mass would give a too light inertia).
+    With rhoObject instead of mass, the mass rhoObject V, the centre of mass
+    and (unless given) the principal moments of inertia and their axes are
+    those of the homogeneous body enclosed by the patches, so that weight
+    and buoyancy act on the same (discretised) volume.
+
+    Loading the library replaces OpenFOAM's stock 'sixDoFRigidBodyMotion'
+    motion solver in the run-time selection table (a removable entry, which
+    overwrites the stock one), so the stock dynamicMeshDict
+    \verbatim
+        motionSolverLibs (sixDoFRigidBodyMotionSedFoam);
+        motionSolver     sixDoFRigidBodyMotion;
+    \endverbatim
+    runs unchanged with the granular forces.  The type is also available
+    under its own name, sixDoFRigidBodyMotionSed; the coefficients are read
+    from sixDoFRigidBodyMotionCoeffs in both cases.
+
+    The mesh points follow the body with SLERP weights that are 1 within
+    innerDistance of the body patches and fall to 0 at outerDistance
+    (cosine profile).  The body state of every time step (centre of mass,
+    velocity, angular velocity and the force applied) is written to
+    postProcessing/sixDoFRigidBodyMotion/\<startTime\>/state.dat.
+
+Usage
+    In constant/dynamicMeshDict:
+    \verbatim
+    dynamicFvMesh       dynamicMotionSolverFvMesh;
+    motionSolverLibs    (sixDoFRigidBodyMotionSedFoam);
+    motionSolver        sixDoFRigidBodyMotion;
+
+    sixDoFRigidBodyMotionCoeffs
+    {
+        patches             (sphere);
+        innerDistance       0.005;
+        outerDistance       0.049;
+
+        centreOfMass        (0 0 0);
+        mass                1.979e-3;           // real mass, rho_obj V
+        momentOfInertia     (4.45e-8 4.45e-8 4.45e-8);
+
+        accelerationRelaxation 0.4;
+        accelerationDamping    0.4;
+        report              on;
+
+        solver
+        {
+            type    Newmark;
+        }
+
+        constraints
+        {
+            fixedLine
+            {
+                sixDoFRigidBodyMotionConstraint line;
+                centreOfRotation    (0 0 0);
+                direction           (0 0 1);
+            }
+            fixedOrientation
+            {
+                sixDoFRigidBodyMotionConstraint orientation;
+            }
+        }
+    }
+    \endverbatim
+
+    \table
+        Property       | Description                              | Required | Default
+        patches        | Body patches, must exist                 | yes      |
+        innerDistance  | Rigid-motion distance from the body, >= 0 | yes     |
+        outerDistance  | Distance where the motion vanishes, > innerDistance | yes |
+        mass           | Real body mass [kg], > 0                 | or rhoObject |
+        rhoObject      | Body density [kg/m3], > 0: mass = rhoObject V of the patch-enclosed volume | or mass |
+        momentOfInertia | Principal moments [kg m2], > 0          | yes, unless rhoObject | from geometry
+        centreOfMass   | Initial centre of mass                   | yes, unless rhoObject | centroid
+        test           | Gravity only, no surface forces          | no       | false
+        CofGvelocity   | uniformVectorField receiving the body velocity | no | none
+        writeState     | Write postProcessing/.../state.dat       | no       | true
+        forces         | Sub-dictionary passed to forcesSed (field names, rhoFluid) | no | empty
+        rho, rhoInf    | Stock keys of kinematic solvers: ignored (the pressures are dynamic) | no |
+    \endtable
+    The remaining keys (solver, constraints, restraints,
+    accelerationRelaxation, accelerationDamping, report, orientation,
+    velocity, ...) are those of OpenFOAM's sixDoFRigidBodyMotion.
+    Gravity is the registered field g (constant/g), else the key g.
+
+See also
+    Foam::sixDoFRigidBodyMotion
+    Foam::sixDoFRigidBodyMotionSolver
+    Foam::functionObjects::forcesSed
+
+SourceFiles
+    sixDoFRigidBodyMotionSedSolver.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sixDoFRigidBodyMotionSedSolver_H
+#define sixDoFRigidBodyMotionSedSolver_H
+
+#include "displacementMotionSolver.H"
+#include "sixDoFRigidBodyMotion.H"
+#include "writeFile.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                Class sixDoFRigidBodyMotionSedSolver Declaration
+\*---------------------------------------------------------------------------*/
+
+class sixDoFRigidBodyMotionSedSolver
+:
+    public displacementMotionSolver,
+    public functionObjects::writeFile
+{
+    // Private Data
+
+        //- The body coefficients, with mass, centre of mass and moment of
+        //- inertia filled in from the geometry when rhoObject is given
+        dictionary bodyDict_;
+
+        //- The rigid body (OpenFOAM's)
+        sixDoFRigidBodyMotion motion_;
+
+        //- Body patches
+        wordRes patches_;
+
+        //- Distance within which the mesh moves rigidly with the body
+        const scalar innerDistance_;
+
+        //- Distance beyond which the mesh does not move
+        const scalar outerDistance_;
+
+        //- Gravity only (no surface forces), for testing
+        bool test_;
+
+        //- Options passed on to forcesSed
+        dictionary forcesDict_;
+
+        //- Point weights: 1 up to innerDistance, 0 beyond outerDistance
+        pointScalarField scale_;
+
+        //- Time index of the last call, to detect a new time step
+        label curTimeIndex_;
+
+        //- uniformVectorField receiving the body velocity ("none": off)
+        word CofGvelocity_;
+
+        //- Force and moment applied at the last call
+        vector lastForce_;
+        vector lastMoment_;
+
+        //- Time value of the last call, whose state is still to be written
+        scalar lastTimeValue_;
+
+        //- A state from the last call is still to be written
+        bool stateToWrite_;
+
+
+    // Private Member Functions
+
+        //- Check the patches; the coefficients with the body properties
+        //- from the geometry of the patches when rhoObject is given
+        static dictionary bodyCoefficients
+        (
+            const polyMesh& mesh,
+            const dictionary& coeffs
+        );
+
+        //- Stop with a FatalIOError on inconsistent coefficients
+        void checkCoefficients() const;
+
+        //- Weights of the SLERP interpolation from the patch distance
+        void calcScale();
+
+        //- Gravity: registered g, else the coefficient g, else zero
+        vector gravity() const;
+
+        //- Append the state of the last finished call to state.dat
+        void writeState();
+
+        //- No copy construct
+        sixDoFRigidBodyMotionSedSolver
+        (
+            const sixDoFRigidBodyMotionSedSolver&
+        ) = delete;
+
+        //- No copy assignment
+        void operator=(const sixDoFRigidBodyMotionSedSolver&) = delete;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("sixDoFRigidBodyMotionSed");
+
+
+    // Constructors
+
+        sixDoFRigidBodyMotionSedSolver
+        (
+            const polyMesh& mesh,
+            const IOdictionary& dict
+        );
+
+
+    //- Destructor, writing the state of the final time step
+    virtual ~sixDoFRigidBodyMotionSedSolver();
+
+
+    // Member Functions
+
+        //- The rigid body
+        const sixDoFRigidBodyMotion& motion() const
+        {
+            return motion_;
+        }
+
+        //- Points of the moved mesh
+        virtual tmp<pointField> curPoints() const;
+
+        //- Advance the body under the current forces, move the points
+        virtual void solve();
+
+        //- Write the body state into \<time\>/uniform for restarts
+        virtual bool writeObject
+        (
+            IOstream::streamFormat fmt,
+            IOstream::versionNumber ver,
+            IOstream::compressionType cmp,
+            const bool valid
+        ) const;
+
+        //- Re-read the coefficients
+        virtual bool read();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
