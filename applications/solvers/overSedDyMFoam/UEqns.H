@@ -60,3 +60,34 @@ if (sedimentPresent)
 }
 
 fvVectorMatrix& UbEqn = tUbEqn.ref();
+
+// Momentum predictor: the implicit stresses are inverted here (without it,
+// a stiff frictional viscosity would make each pressure corrector a single
+// Jacobi sweep).  Forces at the current pressure; the drag from the other
+// phase is explicit.
+if (pimple.momentumPredictor())
+{
+    const surfaceScalarField snGradpMagSf(fvc::snGrad(p_rbgh)*mesh.magSf());
+
+    if (sedimentPresent)
+    {
+        solve
+        (
+            tUaEqn.ref()
+         ==
+            cellForce(sedimentForceFlux() - snGradpMagSf/rhoa, Ua)
+          + beta*K/rhoa*Ub
+        );
+        solve
+        (
+            UbEqn
+         ==
+            cellForce(-snGradpMagSf/rhob, Ub)
+          + alpha*K/rhob*Ua
+        );
+    }
+    else
+    {
+        solve(UbEqn == -cellMask*fvc::grad(p_rbgh)/rhob);
+    }
+}

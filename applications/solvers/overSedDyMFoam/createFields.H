@@ -424,3 +424,36 @@ if (!sedimentPresent)
 
 // Least-squares reconstruction of cell vectors from face fluxes
 fluxReconstructor reconstructFlux(mesh);
+
+// Face forces per unit mass of the sediment: buoyancy-reduced gravity
+// (Eq. 3 with the hydrostatic part of p removed) and the particle-pressure
+// gradient per unit alpha.  The pressure gradient is added by the callers.
+const auto sedimentForceFlux = [&]()
+{
+    tmp<surfaceScalarField> tflux((1 - rhob/rhoa)*(g & mesh.Sf()));
+    if (contactPressure->active() || shearPressure.active())
+    {
+        tflux.ref() -=
+            fvc::snGrad(pS)*mesh.magSf()
+           /(rhoa*max(fvc::interpolate(alpha), alphaSmall));
+    }
+    return tflux;
+};
+
+// Cell values of face forces per unit mass, as interFoam does, so that
+// forces balanced on the faces stay balanced in the cells.  Where a phase
+// velocity is fixed (walls) the wall takes the force: its faces do not
+// contribute.
+const auto cellForce =
+    [&](const surfaceScalarField& forceFlux, const volVectorField& Uk)
+    {
+        surfaceScalarField wallFree(forceFlux);
+        forAll(wallFree.boundaryField(), patchi)
+        {
+            if (Uk.boundaryField()[patchi].fixesValue())
+            {
+                wallFree.boundaryFieldRef()[patchi] = Zero;
+            }
+        }
+        return reconstructFlux(wallFree);
+    };

@@ -81,18 +81,8 @@
         // removed) and the particle-pressure gradient per unit alpha
         phiForcea.reset
         (
-            new surfaceScalarField
-            (
-                "phiForce.a",
-                rAUaf()*(1 - rhob/rhoa)*(g & mesh.Sf())
-            )
+            new surfaceScalarField("phiForce.a", rAUaf()*sedimentForceFlux())
         );
-        if (contactPressure->active() || shearPressure.active())
-        {
-            phiForcea() -=
-                rAUaf()*fvc::snGrad(pS)*mesh.magSf()
-               /(rhoa*max(alphaf, alphaSmall));
-        }
 
         surfaceScalarField phiHbyAa
         (
@@ -189,24 +179,8 @@
         phia = phiHbyA0a() - Dpa()*snGradpMagSf;
         phib = phiHbyA0b() - Dpb()*snGradpMagSf;
 
-        // Cell velocities: the face forces (pressure, gravity, particle
-        // pressure) per unit rAU reconstructed to the cells, as interFoam
-        // does, so that forces balanced on the faces stay balanced in the
-        // cells.  Where a phase velocity is fixed the wall takes the force.
-        const auto cellForce =
-            [&](const surfaceScalarField& forceFlux, const volVectorField& Uk)
-            {
-                surfaceScalarField wallFree(forceFlux);
-                forAll(wallFree.boundaryField(), patchi)
-                {
-                    if (Uk.boundaryField()[patchi].fixesValue())
-                    {
-                        wallFree.boundaryFieldRef()[patchi] = Zero;
-                    }
-                }
-                return reconstructFlux(wallFree);
-            };
-
+        // Cell velocities: the face forces per unit rAU reconstructed to
+        // the cells (see cellForce in createFields.H)
         const volVectorField Uastar
         (
             HbyAa()
