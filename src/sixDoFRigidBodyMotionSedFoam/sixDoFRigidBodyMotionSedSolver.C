@@ -372,7 +372,8 @@ Foam::sixDoFRigidBodyMotionSedSolver::sixDoFRigidBodyMotionSedSolver
     lastForce_(Zero),
     lastMoment_(Zero),
     lastTimeValue_(mesh.time().value()),
-    stateToWrite_(false)
+    stateToWrite_(false),
+    restoredStepStart_(false)
 {
     checkCoefficients();
     calcScale();
@@ -433,6 +434,8 @@ void Foam::sixDoFRigidBodyMotionSedSolver::solve()
     if (firstIter)
     {
         writeState();
+        stepStartState_.clear();
+        motion_.state().write(stepStartState_);
         motion_.newTime();
         curTimeIndex_ = runTime.timeIndex();
     }
@@ -518,7 +521,14 @@ bool Foam::sixDoFRigidBodyMotionSedSolver::writeObject
         )
     );
 
-    motion_.state().write(state);
+    if (restoredStepStart_)
+    {
+        state.merge(stepStartState_);
+    }
+    else
+    {
+        motion_.state().write(state);
+    }
 
     return state.regIOobject::writeObject(fmt, ver, cmp, valid);
 }

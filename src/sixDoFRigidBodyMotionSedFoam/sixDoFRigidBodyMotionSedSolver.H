@@ -192,6 +192,13 @@ class sixDoFRigidBodyMotionSedSolver
         //- A state from the last call is still to be written
         bool stateToWrite_;
 
+        //- Body state at the start of the current time step
+        dictionary stepStartState_;
+
+        //- Write stepStartState_ (the last good state) instead of the
+        //- current one
+        bool restoredStepStart_;
+
 
     // Private Member Functions
 
@@ -257,6 +264,12 @@ public:
 
         //- Advance the body under the current forces, move the points
         virtual void solve();
+
+        //- After a failed time step: write the state of its start
+        void restoreStepStart()
+        {
+            restoredStepStart_ = true;
+        }
 
         //- Write the body state into \<time\>/uniform for restarts
         virtual bool writeObject

@@ -71,23 +71,29 @@ if (pimple.momentumPredictor())
 
     if (sedimentPresent)
     {
-        solve
+        guard.solved
         (
-            tUaEqn.ref()
-         ==
-            cellForce(sedimentForceFlux() - snGradpMagSf/rhoa, Ua)
-          + beta*K/rhoa*Ub
+            solve
+            (
+                tUaEqn.ref()
+             ==
+                cellForce(sedimentForceFlux() - snGradpMagSf/rhoa, Ua)
+              + beta*K/rhoa*Ub
+            )
         );
-        solve
+        guard.solved
         (
-            UbEqn
-         ==
-            cellForce(-snGradpMagSf/rhob, Ub)
-          + alpha*K/rhob*Ua
+            solve
+            (
+                UbEqn
+             ==
+                cellForce(-snGradpMagSf/rhob, Ub)
+              + alpha*K/rhob*Ua
+            )
         );
     }
     else
     {
-        solve(UbEqn == -cellMask*fvc::grad(p_rbgh)/rhob);
+        guard.solved(solve(UbEqn == -cellMask*fvc::grad(p_rbgh)/rhob));
     }
 }

@@ -43,7 +43,7 @@
         }
 
         alphaEqn.relax();
-        alphaEqn.solve();
+        guard.solved(alphaEqn.solve());
 
         alpha.max(0);
         if (contactPressure->packingLimiter())

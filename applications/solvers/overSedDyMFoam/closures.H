@@ -31,7 +31,7 @@
               + relaxRate*shearPressure.pInf(alpha, magSa)
             );
             paEqn.relax();
-            paEqn.solve();
+            guard.solved(paEqn.solve());
             pa.max(0);
         }
         else

@@ -457,3 +457,13 @@ const auto cellForce =
         }
         return reconstructFlux(wallFree);
     };
+
+// Checks that stop a failing run cleanly (solutionGuard.H)
+solutionGuard guard(mesh, runTime.controlDict());
+
+// The 6-DoF body of sixDoFRigidBodyMotionSedFoam, if the mesh has one
+sixDoFRigidBodyMotionSedSolver* bodyMotion =
+    const_cast<sixDoFRigidBodyMotionSedSolver*>
+    (
+        mesh.findObject<sixDoFRigidBodyMotionSedSolver>("dynamicMeshDict")
+    );

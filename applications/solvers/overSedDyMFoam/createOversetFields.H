@@ -59,3 +59,6 @@ if (overset)
     #include "setCellMask.H"
     #include "setInterpolatedCells.H"
 }
+
+// Fringe-face interpolation of HbyA (massFluxInterpolation)
+oversetFaceInterpolation fringeInterpolation(mesh);

@@ -46,8 +46,8 @@ class fluxReconstructor
         //- (sum_f n_f Sf_f)^-1 per cell, solved directions only
         tensorField inverse_;
 
-        //- Time index of the last update (-1: never)
-        label timeIndex_;
+        //- The inverse tensors are out of date (the mesh moved)
+        bool outOfDate_;
 
 
 public:
@@ -55,21 +55,23 @@ public:
     explicit fluxReconstructor(const fvMesh& mesh)
     :
         mesh_(mesh),
-        timeIndex_(-1)
+        outOfDate_(true)
     {}
+
+    //- The mesh has moved: recompute the inverse tensors at the next use
+    void meshMoved()
+    {
+        outOfDate_ = true;
+    }
 
     //- Recompute the inverse tensors if the mesh moved since the last call
     void update()
     {
-        if (timeIndex_ != -1 && !mesh_.changing())
+        if (!outOfDate_)
         {
             return;
         }
-        if (timeIndex_ == mesh_.time().timeIndex() && mesh_.changing())
-        {
-            return;
-        }
-        timeIndex_ = mesh_.time().timeIndex();
+        outOfDate_ = false;
 
         const surfaceVectorField SfHat(mesh_.Sf()/mesh_.magSf());
         const tensorField sumNSf

@@ -5,8 +5,22 @@
 
 mesh.update();
 
+// Inverted cells or a body outside the domain stop the run
+if (mesh.moving())
+{
+    guard.checkMesh();
+}
+if (bodyMotion)
+{
+    guard.checkBody(bodyMotion->motion().centreOfMass());
+}
+#include "stopOnFault.H"
+
 if (mesh.changing())
 {
+    reconstructFlux.meshMoved();
+    fringeInterpolation.meshMoved();
+
     gh = (g & mesh.C()) - ghRef;
     ghf = (g & mesh.Cf()) - ghRef;
 

@@ -57,6 +57,9 @@ Description
 #include "ppModel.H"
 #include "granularRheology.H"
 #include "fluxReconstructor.H"
+#include "oversetFaceInterpolation.H"
+#include "solutionGuard.H"
+#include "sixDoFRigidBodyMotionSedSolver.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -121,11 +124,31 @@ int main(int argc, char *argv[])
             }
         }
 
+        // A failing step stops the run after writing the last good time
+        guard.check(Ub);
+        guard.check(p_rbgh);
+        if (sedimentPresent)
+        {
+            guard.check(alpha);
+            guard.check(Ua);
+        }
+        guard.checkConvergence(runTime.timeName());
+        #include "stopOnFault.H"
+
         p_hyd = rhob*gh;
 
         runTime.write();
 
         runTime.printExecutionTime(Info);
+
+        // SIGTERM or SIGINT: write the current time and stop
+        if (const int sig = solutionGuard::signalReceived())
+        {
+            runTime.writeNow();
+            Info<< nl << "Stopped by signal " << sig << " at time "
+                << runTime.timeName() << " (written)" << nl << endl;
+            return 128 + sig;
+        }
     }
 
     Info<< "End\n" << endl;

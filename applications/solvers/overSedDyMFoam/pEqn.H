@@ -40,6 +40,10 @@
 
     volVectorField HbyAb("HbyA.b", Ub);
     HbyAb = constrainHbyA(rAUb*UbEqn.H(), Ub, p_rbgh);
+    if (overset && massFluxInterpolation)
+    {
+        fringeInterpolation.correct(HbyAb);
+    }
 
     surfaceScalarField phiHbyAb("phiHbyA.b", fvc::flux(HbyAb));
     if (ddtCorr)
@@ -76,6 +80,10 @@
 
         HbyAa.reset(new volVectorField("HbyA.a", Ua));
         HbyAa() = constrainHbyA(rAUa()*UaEqn.H(), Ua, p_rbgh);
+        if (overset && massFluxInterpolation)
+        {
+            fringeInterpolation.correct(HbyAa());
+        }
 
         // Buoyancy-reduced gravity (Eq. 3 with the hydrostatic part of p
         // removed) and the particle-pressure gradient per unit alpha
@@ -157,7 +165,10 @@
 
         pEqn.setReference(pRefCell, getRefCellValue(p_rbgh, pRefCell));
 
-        pEqn.solve(mesh.solver(p_rbgh.select(pimple.finalInnerIter())));
+        guard.solved
+        (
+            pEqn.solve(mesh.solver(p_rbgh.select(pimple.finalInnerIter())))
+        );
 
         if (pimple.finalNonOrthogonalIter())
         {

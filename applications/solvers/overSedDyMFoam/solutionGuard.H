@@ -1,0 +1,298 @@
+/*---------------------------------------------------------------------------*\
+  overSedDyMFoam: two-phase sediment transport with moving rigid bodies
+  on OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of overSedDyMFoam.
+
+    overSedDyMFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See the file LICENSE.
+
+Class
+    Foam::solutionGuard
+
+Description
+    Checks of a running overSedDyMFoam case that stop a failing run cleanly
+    instead of letting it continue with NaN or crash later:
+
+    - a solved field with a NaN, an Inf or a velocity above maxVelocity;
+    - a cell of negative or zero volume after the mesh motion;
+    - a rigid body whose centre of mass has left the mesh bounds;
+    - linear solves that reach their maximum number of iterations without
+      converging during more than maxNonConvergedSteps consecutive time
+      steps.
+
+    Each failure records what happened and where (field, cell, position,
+    value); the solver then writes the last good time step and stops with a
+    non-zero exit status.
+
+    It also catches SIGTERM and SIGINT (writeOnSignal): the solver writes
+    the current time at the end of the step and stops, so that a killed run
+    can be restarted from where it was.
+
+Usage
+    In system/controlDict:
+    \verbatim
+    solutionChecks
+    {
+        maxVelocity             100;    // m/s
+        maxNonConvergedSteps    10;
+    }
+    writeOnSignal   yes;
+    \endverbatim
+
+    \table
+        Property             | Description                        | Required | Default
+        maxVelocity          | Velocity treated as divergence [m/s] | no     | 1e3
+        maxNonConvergedSteps | Consecutive steps with solves at maxIter | no | 20
+        writeOnSignal        | Write and stop on SIGTERM/SIGINT    | no      | yes
+    \endtable
+
+SourceFiles
+    (header only, part of overSedDyMFoam)
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef solutionGuard_H
+#define solutionGuard_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "SolverPerformance.H"
+#include <csignal>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class solutionGuard
+{
+    // Private Data
+
+        const fvMesh& mesh_;
+
+        scalar maxVelocity_;
+
+        label maxNonConvergedSteps_;
+
+        //- Consecutive time steps with a solve that hit maxIter
+        label nNonConvergedSteps_;
+
+        //- A solve of the current step hit maxIter
+        bool nonConvergedThisStep_;
+
+        //- Description of the failure ("" while all is well)
+        string fault_;
+
+        //- Signal received (0: none)
+        static volatile std::sig_atomic_t signal_;
+
+        static void recordSignal(int sig)
+        {
+            signal_ = sig;
+        }
+
+
+    // Private Member Functions
+
+        //- Record a failure at a cell (the first one found on any processor
+        //- is reported)
+        void fail(const string& what, const label celli, const string& value)
+        {
+            OStringStream os;
+            os  << what;
+            if (celli >= 0)
+            {
+                os  << " in cell " << celli << " at " << mesh_.C()[celli]
+                    << ": " << value.c_str();
+            }
+            if (Pstream::parRun())
+            {
+                os  << " (processor " << Pstream::myProcNo() << ")";
+            }
+            fault_ = os.str();
+        }
+
+        //- Make the failure known on all processors
+        void syncFault()
+        {
+            List<string> faults(Pstream::nProcs());
+            faults[Pstream::myProcNo()] = fault_;
+            Pstream::gatherList(faults);
+            Pstream::scatterList(faults);
+            for (const string& f : faults)
+            {
+                if (!f.empty())
+                {
+                    fault_ = f;
+                    return;
+                }
+            }
+        }
+
+
+public:
+
+    // Constructors
+
+        solutionGuard(const fvMesh& mesh, const dictionary& controlDict)
+        :
+            mesh_(mesh),
+            maxVelocity_
+            (
+                controlDict.subOrEmptyDict("solutionChecks")
+               .lookupOrDefault<scalar>("maxVelocity", 1e3)
+            ),
+            maxNonConvergedSteps_
+            (
+                controlDict.subOrEmptyDict("solutionChecks")
+               .lookupOrDefault<label>("maxNonConvergedSteps", 20)
+            ),
+            nNonConvergedSteps_(0),
+            nonConvergedThisStep_(false)
+        {
+            if (controlDict.lookupOrDefault("writeOnSignal", true))
+            {
+                std::signal(SIGTERM, recordSignal);
+                std::signal(SIGINT, recordSignal);
+            }
+        }
+
+
+    // Member Functions
+
+        bool faulted() const
+        {
+            return !fault_.empty();
+        }
+
+        const string& fault() const
+        {
+            return fault_;
+        }
+
+        //- The signal received by any processor (0: none)
+        static int signalReceived()
+        {
+            return returnReduce(label(signal_), maxOp<label>());
+        }
+
+        //- NaN, Inf, or (for velocities) a magnitude above maxVelocity
+        template<class Type>
+        bool check(const GeometricField<Type, fvPatchField, volMesh>& field)
+        {
+            const scalar limit =
+                field.dimensions() == dimVelocity ? maxVelocity_ : GREAT;
+
+            forAll(field, celli)
+            {
+                const scalar m = mag(field[celli]);
+                if (!std::isfinite(m) || m > limit)
+                {
+                    OStringStream value;
+                    value << field[celli];
+                    fail
+                    (
+                        std::isfinite(m)
+                      ? "Field " + field.name() + " above maxVelocity "
+                      + Foam::name(limit)
+                      : "Field " + field.name() + " not finite",
+                        celli,
+                        value.str()
+                    );
+                    break;
+                }
+            }
+            syncFault();
+            return !faulted();
+        }
+
+        //- Cells with a non-positive volume after the mesh motion
+        bool checkMesh()
+        {
+            const scalarField& V = mesh_.V();
+            forAll(V, celli)
+            {
+                if (!(V[celli] > 0))
+                {
+                    fail
+                    (
+                        "Mesh motion made a cell volume non-positive",
+                        celli,
+                        "V = " + Foam::name(V[celli])
+                    );
+                    break;
+                }
+            }
+            syncFault();
+            return !faulted();
+        }
+
+        //- A body centre outside the bounds of the mesh
+        bool checkBody(const point& centre)
+        {
+            if (!mesh_.bounds().contains(centre))
+            {
+                OStringStream os;
+                os  << "The body has left the domain: centre of mass "
+                    << centre << " outside the mesh bounds " << mesh_.bounds();
+                fault_ = os.str();
+            }
+            syncFault();
+            return !faulted();
+        }
+
+        //- Note the result of a linear solve: did it stop at maxIter
+        //- (default 1000) of its solver dictionary?
+        template<class Type>
+        void solved(const SolverPerformance<Type>& performance)
+        {
+            const dictionary& solverDict =
+                mesh_.solverDict(performance.fieldName());
+            const label maxIter =
+                solverDict.lookupOrDefault<label>("maxIter", 1000);
+
+            for (direction d = 0; d < pTraits<Type>::nComponents; ++d)
+            {
+                if (component(performance.nIterations(), d) >= maxIter)
+                {
+                    nonConvergedThisStep_ = true;
+                }
+            }
+        }
+
+        //- End of a time step: too many consecutive non-converged steps?
+        bool checkConvergence(const word& timeName)
+        {
+            nonConvergedThisStep_ =
+                returnReduce(nonConvergedThisStep_, orOp<bool>());
+
+            nNonConvergedSteps_ =
+                nonConvergedThisStep_ ? nNonConvergedSteps_ + 1 : 0;
+            nonConvergedThisStep_ = false;
+
+            if (nNonConvergedSteps_ > maxNonConvergedSteps_)
+            {
+                fault_ =
+                    "Linear solvers did not converge (maximum iterations"
+                    " reached) in " + Foam::name(nNonConvergedSteps_)
+                  + " consecutive time steps, up to time " + timeName
+                  + " (maxNonConvergedSteps "
+                  + Foam::name(maxNonConvergedSteps_) + ")";
+            }
+            return !faulted();
+        }
+};
+
+volatile std::sig_atomic_t solutionGuard::signal_ = 0;
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
