@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from conftest import copy_case, run
-from foamio import read_internal, write_dict
+from oversed.foam import read_internal, write_dict
 
 G, MU, H, NX, NY, UMAX = 80.0, 0.1, 0.01, 40, 20, 0.01
 DY = H / NY

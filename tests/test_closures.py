@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from conftest import copy_case, run
-from foamio import write_dict
+from oversed.foam import write_dict
 
 RHO_A, RHO_B = 2650.0, 1000.0
 NU_A, NU_B = 0.0, 1e-6

@@ -41,7 +41,7 @@ import numpy as np
 import pytest
 
 from conftest import CASES, run
-from foamio import read_columns, read_internal, write_dict
+from oversed.foam import read_columns, read_internal, write_dict
 
 TOL = 1e-10
 CONTRIBUTIONS = ("fluidPressure", "particlePressure", "viscous",

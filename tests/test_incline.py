@@ -25,7 +25,7 @@ import numpy as np
 import pytest
 
 from conftest import copy_case, run
-from foamio import read_internal
+from oversed.foam import read_internal
 
 RHO_S, RHO_F, D, G = 2500.0, 50.0, 1.5e-3, 9.81
 THETA = math.radians(25.0)

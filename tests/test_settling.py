@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from conftest import copy_case, run
-from foamio import read_columns, read_internal
+from oversed.foam import read_columns, read_internal
 
 RHO_S, RHO_F, NU, D, HEXP, G = 2650.0, 1000.0, 1e-6, 1e-4, 2.65, 9.81
 ALPHA0, HEIGHT, NCELLS = 0.1, 0.05, 100

@@ -1,0 +1,70 @@
+"""The falling sphere of ten Cate et al. (2002), case E1 (Re = 1.5), and
+the error measures of the paper's Appendix B.
+
+The digitised series are kept in data/tenCate2002 of the project (a copy of
+the shared reference data; see PROVENANCE.md there for their known
+inconsistency: the velocity series peaks about 5 % above the measured
+u_max = 0.947 u_inf = 0.036 m/s, the position series is consistent with it).
+"""
+
+import pathlib
+
+import numpy as np
+
+DATA = pathlib.Path(__file__).resolve().parents[2] / "data" / "tenCate2002"
+
+Z0 = 0.1275                 # initial centre height above the floor [m]
+U_MAX = 0.947 * 0.038       # measured maximum velocity (Table II) [m/s]
+T_WINDOW = 0.7              # comparison window of the paper [s]
+T_EQ36 = (0.125, 0.27, 0.54)
+
+
+def _read(name):
+    path = DATA / name
+    with open(path) as f:
+        names = f.readline().strip().split(",")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    return {n: data[:, i] for i, n in enumerate(names)}
+
+
+def velocity_series():
+    """(t, w): sphere velocity [m/s], negative downwards."""
+    d = _read("tenCate2002_E1_Re1.5_velocity.csv")
+    return d["t_s"], d["w_m_per_s"]
+
+
+def position_series():
+    """(t, dz): displacement of the centre from its start [m]."""
+    d = _read("tenCate2002_E1_Re1.5_position.csv")
+    return d["t_s"], d["zc_m"] - Z0
+
+
+def errors(t, w, dz, window=T_WINDOW):
+    """Error measures of a simulated trajectory (t, w, dz = z - z(0)):
+
+    RMSE_w     RMS of w_sim - w_exp at the experimental velocity times in
+               [0, window] (the simulation interpolated there);
+    RMSE_dz    the same for the displacement against the position series;
+    Eq36       |w_exp - w_sim|/|w_exp| 100 at t = 0.125, 0.27, 0.54 s, the
+               experiment interpolated there;
+    w_max      the largest |w| of the simulation (terminal velocity) and its
+               error against U_MAX in per cent.
+    """
+    tv, wv = velocity_series()
+    tp, dzp = position_series()
+    inside_v = tv <= window + 1e-12
+    inside_p = tp <= window + 1e-12
+    rmse_w = np.sqrt(np.mean((np.interp(tv[inside_v], t, w) - wv[inside_v])**2))
+    rmse_dz = np.sqrt(np.mean((np.interp(tp[inside_p], t, dz) - dzp[inside_p])**2))
+    eq36 = {}
+    for time in T_EQ36:
+        w_exp = np.interp(time, tv, wv)
+        eq36[time] = abs(w_exp - np.interp(time, t, w)) / abs(w_exp) * 100
+    w_max = float(np.max(np.abs(w)))
+    return {
+        "RMSE_w": float(rmse_w),
+        "RMSE_dz": float(rmse_dz),
+        "Eq36": eq36,
+        "w_max": w_max,
+        "w_max_error_percent": (w_max / U_MAX - 1) * 100,
+    }
