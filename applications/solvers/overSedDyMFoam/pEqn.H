@@ -106,8 +106,18 @@
         couplea.reset(new volScalarField("couple.a", rAUa()*beta*K/rhoa));
         coupleb.reset(new volScalarField("couple.b", rAUb*alpha*K/rhob));
 
-        const surfaceScalarField ca(fvc::interpolate(couplea()));
-        const surfaceScalarField cb(fvc::interpolate(coupleb()));
+        // On boundaries the flux of each phase is its own (a wall moves both
+        // phases with it): no coupling there
+        surfaceScalarField ca(fvc::interpolate(couplea()));
+        surfaceScalarField cb(fvc::interpolate(coupleb()));
+        forAll(mesh.boundary(), patchi)
+        {
+            if (!mesh.boundary()[patchi].coupled())
+            {
+                ca.boundaryFieldRef()[patchi] = Zero;
+                cb.boundaryFieldRef()[patchi] = Zero;
+            }
+        }
 
         rDenomf.reset(new surfaceScalarField("rDenomf", 1/(1 - ca*cb)));
 

@@ -103,7 +103,7 @@ class solutionGuard
         void fail(const string& what, const label celli, const string& value)
         {
             OStringStream os;
-            os  << what;
+            os  << what.c_str();
             if (celli >= 0)
             {
                 os  << " in cell " << celli << " at " << mesh_.C()[celli]
