@@ -384,6 +384,7 @@ Foam::functionObjects::forcesSed::forcesSed
     centroid_(Zero),
     gPtr_(),
     closureWarned_(false),
+    writeSurfaceStress_(false),
     forceFilePtr_(),
     momentFilePtr_()
 {
@@ -419,6 +420,7 @@ Foam::functionObjects::forcesSed::forcesSed
     centroid_(Zero),
     gPtr_(),
     closureWarned_(false),
+    writeSurfaceStress_(false),
     forceFilePtr_(),
     momentFilePtr_()
 {
@@ -456,6 +458,7 @@ bool Foam::functionObjects::forcesSed::read(const dictionary& dict)
     writeFile::read(dict);
 
     log = dict.lookupOrDefault<bool>("log", logDefault_);
+    writeSurfaceStress_ = dict.lookupOrDefault("writeSurfaceStress", false);
 
     readPatches(dict);
 
@@ -658,7 +661,87 @@ bool Foam::functionObjects::forcesSed::write()
         writeRow(momentFilePtr_(), moment_);
     }
 
+    if (writeSurfaceStress_ && writeToFile() && time_.writeTime())
+    {
+        writeSurfaceStress();
+    }
+
     return true;
+}
+
+
+void Foam::functionObjects::forcesSed::writeSurfaceStress()
+{
+    const volScalarField& p =
+        lookupField<volScalarField>(pName_, "p", dimPressure);
+    const volScalarField& pS =
+        lookupField<volScalarField>(pSName_, "pS", dimPressure);
+    const volVectorField& Ua =
+        lookupField<volVectorField>(UaName_, "Ua", dimVelocity);
+    const volScalarField& muFra =
+        lookupField<volScalarField>(muFraName_, "muFra", dimDynamicViscosity);
+
+    tmp<volTensorField> tgradUa(fvc::grad(Ua));
+
+    // Rows of this processor: x y z nx ny nz pS sigmaN tauT p
+    DynamicList<scalarList> rows;
+    for (const label patchi : patchIDs_)
+    {
+        const fvPatch& patch = mesh_.boundary()[patchi];
+        const vectorField n(-patch.nf());
+        const symmTensorField tauS
+        (
+            muFra.boundaryField()[patchi]
+           *dev(twoSymm(tgradUa().boundaryField()[patchi]))
+        );
+
+        forAll(n, facei)
+        {
+            const vector traction(tauS[facei] & n[facei]);
+            const scalar tauNN = traction & n[facei];
+            const point& c = patch.Cf()[facei];
+
+            rows.append
+            (
+                scalarList
+                ({
+                    c.x(), c.y(), c.z(),
+                    n[facei].x(), n[facei].y(), n[facei].z(),
+                    pS.boundaryField()[patchi][facei],
+                    pS.boundaryField()[patchi][facei] - tauNN,
+                    mag(traction - tauNN*n[facei]),
+                    p.boundaryField()[patchi][facei]
+                })
+            );
+        }
+    }
+
+    List<List<scalarList>> allRows(Pstream::nProcs());
+    allRows[Pstream::myProcNo()] = rows;
+    Pstream::gatherList(allRows);
+
+    if (Pstream::master())
+    {
+        mkDir(baseTimeDir());
+        OFstream os
+        (
+            baseTimeDir()/("surfaceStress_" + time_.timeName() + ".dat")
+        );
+        writeHeader(os, "Particle stress on the faces of " + name());
+        os  << "# x y z nx ny nz pS sigmaN tauT p" << nl;
+        os.precision(writePrecision_);
+        for (const List<scalarList>& procRows : allRows)
+        {
+            for (const scalarList& row : procRows)
+            {
+                forAll(row, i)
+                {
+                    os  << (i ? " " : "") << row[i];
+                }
+                os  << nl;
+            }
+        }
+    }
 }
 
 

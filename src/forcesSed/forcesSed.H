@@ -61,6 +61,11 @@ Description
     Results are written to postProcessing/\<name\>/\<startTime\>:
     - force.dat   : total and the six forces, one column per component
     - moment.dat  : total and the six moments about CofR
+    - surfaceStress_\<time\>.dat (with writeSurfaceStress, at the write
+      times): per body face x y z, the unit normal n out of the body,
+      pS, the normal particle stress sigmaN = pS - n.tau_s.n
+      (compression positive), the magnitude of the tangential particle
+      traction tauT and the excess pore pressure p_rbgh
 
     The header line of both files reads
     \verbatim
@@ -127,6 +132,7 @@ Usage
         log       | Write the forces to standard output    | no       | yes
         writeToFile | Write force.dat and moment.dat       | no       | yes
         writePrecision | Precision of the output files   | no | writePrecision
+        writeSurfaceStress | Per-face particle stress at write times | no | no
     \endtable
 
     The usual function-object controls (writeControl, writeInterval,
@@ -264,6 +270,9 @@ private:
         //- Whether the open-surface warning was issued
         bool closureWarned_;
 
+        //- Write the particle stress on every body face at write times
+        bool writeSurfaceStress_;
+
         //- Output files
         autoPtr<OFstream> forceFilePtr_;
         autoPtr<OFstream> momentFilePtr_;
@@ -306,6 +315,12 @@ private:
             Ostream& os,
             const FixedList<vector, nContributions>& values
         ) const;
+
+        //- Write surfaceStress_<time>.dat: per body face the position,
+        //- the outward normal, pS, the normal particle stress
+        //- sigma_N = pS - n.tau_s.n, the tangential particle traction and
+        //- the excess pore pressure (master writes, all faces gathered)
+        void writeSurfaceStress();
 
         //- Print one set of contributions to Info
         void logValues
