@@ -1,0 +1,202 @@
+"""The falling sphere of ten Cate et al. (2002), case E1, on the coarse
+morphing mesh (M1, 3840 cells) of tutorialsDyM/FallingSphereMorphing:
+
+- against the experiment: RMSE of w over 0-0.7 s at most 0.0028 m/s (the
+  paper's coarsest mesh, Table 5);
+- side by side with OpenFOAM's own pimpleFoam and stock sixDoFRigidBodyMotion
+  on the same mesh, time-step control and correctors, with the same body
+  (mass and inertia of the meshed sphere, weight minus buoyancy through a
+  reduced gravity since pimpleFoam has no hydrostatic pressure): the
+  trajectories agree within 1 % over 0-0.7 s;
+- the sphere in the 5 % suspension (FallingSphereSuspensionMorphing) falls
+  slower, by the ratio that the effective viscosity of Eq. 7 implies.
+
+The terminal velocity on this 6.66 D spherical domain is 8-11 % below the
+tank's measured u_max (stock pimpleFoam on the same meshes gives the same):
+the spherical wall confines the sphere more than the experiment's tank.
+Here it is checked against the stock solver (1 %) and against u_max with
+that confinement allowance (12 %)."""
+
+import math
+import re
+import shutil
+
+import numpy as np
+import pytest
+
+from conftest import PROJECT, run
+from oversed import tencate
+from oversed.body import read_state
+from oversed.foam import read_columns, write_dict
+
+TUTORIALS = PROJECT / "tutorialsDyM"
+RHO_F, RHO_OBJ, NU_F, G = 970.0, 1120.0, 3.845e-4, 9.81
+
+
+def run_products(directory, names):
+    """Time directories and other products of an earlier run in place."""
+    return [n for n in names
+            if re.fullmatch(r"[0-9.eE+-]+", n) or n == "postProcessing"
+            or n.startswith(("log.", "processor", "fallingSphere."))]
+
+
+def tutorial(name, tmp_path_factory, mesh="M1"):
+    case = tmp_path_factory.mktemp(name) / name
+    shutil.copytree(TUTORIALS / name, case, ignore=run_products)
+    run(f"./Allrun -mesh {mesh}", case, log="log.Allrun")
+    return case
+
+
+@pytest.fixture(scope="module")
+def pure(tmp_path_factory):
+    return tutorial("FallingSphereMorphing", tmp_path_factory)
+
+
+@pytest.fixture(scope="module")
+def suspension(tmp_path_factory):
+    return tutorial("FallingSphereSuspensionMorphing", tmp_path_factory)
+
+
+def body_from_log(case):
+    """Mass, centre of mass and moments of inertia that overSedDyMFoam took
+    from the sphere patch (rhoObject), as written in its log."""
+    text = (case / "log.overSedDyMFoam").read_text()
+    m = re.search(r"Body from the geometry of .*?volume (\S+), mass (\S+), "
+                  r"centre of mass \(([^)]*)\), moment of inertia \(([^)]*)\)",
+                  text)
+    return float(m.group(2)), m.group(3), m.group(4)
+
+
+@pytest.fixture(scope="module")
+def stock(pure, tmp_path_factory):
+    """The same case for pimpleFoam with the stock 6-DoF motion solver."""
+    case = tmp_path_factory.mktemp("stock") / "stock"
+    case.mkdir()
+    shutil.copytree(pure / "constant/polyMesh", case / "constant/polyMesh")
+    shutil.copytree(pure / "system", case / "system")
+    (case / "0").mkdir()
+    shutil.copy(pure / "0.orig/pointDisplacement", case / "0")
+    text = (pure / "0.orig/U.b").read_text().replace("U.b;", "U;")
+    (case / "0/U").write_text(text)
+    write_dict(case / "0/p", "p", """
+dimensions      [0 2 -2 0 0 0 0];
+internalField   uniform 0;
+boundaryField
+{
+    sphere          { type zeroGradient; }
+    walls           { type zeroGradient; }
+}""", cls="volScalarField")
+    write_dict(case / "constant/transportProperties", "transportProperties",
+               f"transportModel Newtonian;\nnu {NU_F};")
+    write_dict(case / "constant/turbulenceProperties", "turbulenceProperties",
+               "simulationType laminar;")
+    mass, centre, inertia = body_from_log(pure)
+    dyn = (pure / "constant/dynamicMeshDict").read_text()
+    dyn = dyn.replace("motionSolverLibs    (sixDoFRigidBodyMotionSedFoam);",
+                      'motionSolverLibs    ("libsixDoFRigidBodyMotion.so");')
+    dyn = dyn.replace("    rhoObject       1120;", f"""
+    mass            {mass};
+    centreOfMass    ({centre});
+    momentOfInertia ({inertia});
+    rho             rhoInf;
+    rhoInf          {RHO_F};
+    g               (0 0 {-G * (1 - RHO_F / RHO_OBJ)});""")
+    (case / "constant/dynamicMeshDict").write_text(dyn)
+    ctrl = (case / "system/controlDict").read_text()
+    ctrl = ctrl.replace("application     overSedDyMFoam;", "application     pimpleFoam;")
+    ctrl = re.sub(r"functions\s*\{.*\}\s*$", """functions
+{
+    sphereState
+    {
+        type            sixDoFRigidBodyState;
+        libs            ("libsixDoFRigidBodyState.so");
+        angleFormat     radians;
+    }
+}
+""", ctrl, flags=re.S)
+    (case / "system/controlDict").write_text(ctrl)
+    schemes = (case / "system/fvSchemes").read_text()
+    schemes = schemes.replace("div(phi.b,U.b)", "div(phi,U)").replace(
+        "div((nuEff.b*dev2(T(grad(U.b)))))", "div((nuEff*dev2(T(grad(U)))))")
+    (case / "system/fvSchemes").write_text(schemes)
+    sol = (case / "system/fvSolution").read_text()
+    sol = sol.replace("p_rbgh", "p")
+    (case / "system/fvSolution").write_text(sol)
+    run("pimpleFoam", case, log="log.pimpleFoam")
+    return case
+
+
+def stock_state(case):
+    data = read_columns(next(case.glob("postProcessing/sphereState/*/sixDoFRigidBodyState.dat")))
+    # Time, centreOfRotation (3), centreOfMass (3), rotation (3), velocity (3), ...
+    return data[:, 0], data[:, 6], data[:, 12]
+
+
+def cpu_time(case, log):
+    times = re.findall(r"ExecutionTime = (\S+) s", (case / log).read_text())
+    return float(times[-1])
+
+
+def test_pure_fluid_against_experiment(pure):
+    s = read_state(pure)
+    err = tencate.errors(s["t"], s["w"], s["z"] - s["z"][0])
+    print(f"M1: RMSE_w {err['RMSE_w']:.5f} m/s, Eq. 36 "
+          + ", ".join(f"{k} s {v:.1f} %" for k, v in err["Eq36"].items())
+          + f", max|w| {err['w_max']:.5f} m/s ({err['w_max_error_percent']:+.1f} % of u_max),"
+          f" CPU {cpu_time(pure, 'log.overSedDyMFoam'):.1f} s")
+    assert err["RMSE_w"] <= 0.0028
+    assert abs(err["w_max_error_percent"]) < 12
+    assert (pure / "fallingSphere.csv").is_file()
+    assert (pure / "fallingSphere.png").is_file()
+
+
+def test_same_trajectory_as_stock_pimpleFoam(pure, stock):
+    s = read_state(pure)
+    t_stock, z_stock, w_stock = stock_state(stock)
+    grid = np.linspace(0.01, 0.7, 200)
+    w_ours = np.interp(grid, s["t"], s["w"])
+    w_ref = np.interp(grid, t_stock, w_stock)
+    dz_ours = np.interp(grid, s["t"], s["z"] - s["z"][0])
+    dz_ref = np.interp(grid, t_stock, z_stock - z_stock[0])
+    dw = np.max(np.abs(w_ours - w_ref)) / np.max(np.abs(w_ref))
+    ddz = np.max(np.abs(dz_ours - dz_ref)) / np.max(np.abs(dz_ref))
+    ratio = cpu_time(pure, "log.overSedDyMFoam") / cpu_time(stock, "log.pimpleFoam")
+    print(f"max |w - w_stock|/max|w_stock| = {dw * 100:.3f} %, "
+          f"max |dz - dz_stock|/max|dz_stock| = {ddz * 100:.3f} %, "
+          f"CPU overSedDyMFoam/pimpleFoam = {ratio:.2f}")
+    assert dw < 0.01
+    assert ddz < 0.01
+
+
+def test_suspension_falls_slower_by_effective_viscosity(pure, suspension):
+    """Eq. 7 with alpha = 0.05: nu_eff/nu_f = 1 + 2.5 alpha/(1 - alpha/0.625).
+    In Stokes flow the velocity ratio would be nu_f/nu_eff = 0.880; at the
+    sphere's Re ~ 1.2 the Schiller-Naumann correction (1 + 0.15 Re^0.687)
+    makes the drag depend less on viscosity: solving U mu (1 + 0.15
+    (U D/nu)^0.687) = const for the two viscosities gives 0.90.  At 0.7 s
+    both spheres are still about 3 % below their terminal velocity and
+    approach the outer wall alike; the ratio is compared at that time with a
+    5 % tolerance (it is 1.0 without Eq. 7, 0.80 with it applied twice)."""
+    alpha = 0.05
+    visc_ratio = 1 + 2.5 * alpha / (1 - alpha / 0.625)
+    s_pure, s_susp = read_state(pure), read_state(suspension)
+    w_pure = np.interp(0.7, s_pure["t"], s_pure["w"])
+    w_susp = np.interp(0.7, s_susp["t"], s_susp["w"])
+    re = abs(w_pure) * 0.015 / NU_F
+
+    def drag(u, nu):
+        return u * nu * (1 + 0.15 * (u * 0.015 / nu)**0.687)
+
+    lo, hi = 0.5, 1.0            # solve drag(x U, nu_eff) = drag(U, nu)
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if drag(mid * abs(w_pure), NU_F * visc_ratio) > drag(abs(w_pure), NU_F):
+            hi = mid
+        else:
+            lo = mid
+    expected = 0.5 * (lo + hi)
+    ratio = w_susp / w_pure
+    print(f"w(0.7 s): pure {w_pure:.5f}, suspension {w_susp:.5f} m/s, ratio "
+          f"{ratio:.4f}; Stokes {1 / visc_ratio:.4f}, Schiller-Naumann at Re "
+          f"{re:.2f}: {expected:.4f}")
+    assert abs(ratio / expected - 1) < 0.05
