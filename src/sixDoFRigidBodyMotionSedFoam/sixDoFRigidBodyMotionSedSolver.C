@@ -17,6 +17,7 @@ License
 #include "polyMesh.H"
 #include "pointPatchDist.H"
 #include "pointConstraints.H"
+#include "pointFields.H"
 #include "uniformDimensionedFields.H"
 #include "forcesSed.H"
 #include "rigidBodyGeometry.H"
@@ -80,6 +81,79 @@ Foam::dictionary initialState
     }
 
     return coeffs;
+}
+
+
+// The fields the mesh needs before any field is read, reported with what
+// is valid (instead of a bare 'cannot find file' of the base class):
+// - the point displacement of the current time;
+// - on an overset mesh, the zone of each cell (zoneID): this motion solver
+//   is built before the overset stencil, which reads it.
+const Foam::IOdictionary& checkMeshFields
+(
+    const Foam::polyMesh& mesh,
+    const Foam::IOdictionary& dict
+)
+{
+    using namespace Foam;
+
+    if (dict.lookupOrDefault<word>("dynamicFvMesh", "") == "dynamicOversetFvMesh")
+    {
+        // As cellCellStencil::zoneID: the latest time that has it
+        IOobject zoneIDio
+        (
+            "zoneID",
+            mesh.time().findInstance
+            (
+                mesh.dbDir(),
+                "zoneID",
+                IOobject::READ_IF_PRESENT
+            ),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+
+        if (!zoneIDio.typeHeaderOk<IOdictionary>(false, false, false))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Missing field file zoneID (looked for in "
+                << mesh.time().timeName() << " down to "
+                << mesh.time().constant() << "), needed by"
+                << " 'dynamicFvMesh dynamicOversetFvMesh' of " << dict.name()
+                << nl << "    valid: a volScalarField zoneID, 0 in the"
+                << " background mesh and 1, 2, ... in the overset components"
+                << " (e.g. written by setFields from the cellZones, see"
+                << " Allrun.pre)" << nl
+                << exit(FatalIOError);
+        }
+    }
+
+    IOobject io
+    (
+        "pointDisplacement",
+        mesh.time().timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+
+    if (!io.typeHeaderOk<pointVectorField>(false, true, false))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Missing field file " << io.objectPath() << nl
+            << "    needed by 'motionSolver sixDoFRigidBodyMotion' of "
+            << dict.name() << nl
+            << "    valid: a pointVectorField pointDisplacement, dimensions"
+            << " [0 1 0 0 0 0 0], with an entry for every patch (calculated"
+            << " on the body patches, fixedValue (0 0 0) on the others);"
+            << " e.g. copy it from 0.orig" << nl
+            << exit(FatalIOError);
+    }
+
+    return dict;
 }
 
 } // End anonymous namespace
@@ -338,7 +412,12 @@ Foam::sixDoFRigidBodyMotionSedSolver::sixDoFRigidBodyMotionSedSolver
 )
 :
     // The coefficients keep the stock name, sixDoFRigidBodyMotionCoeffs
-    displacementMotionSolver(mesh, dict, "sixDoFRigidBodyMotion"),
+    displacementMotionSolver
+    (
+        mesh,
+        checkMeshFields(mesh, dict),
+        "sixDoFRigidBodyMotion"
+    ),
     functionObjects::writeFile
     (
         mesh,
@@ -349,8 +428,8 @@ Foam::sixDoFRigidBodyMotionSedSolver::sixDoFRigidBodyMotionSedSolver
     bodyDict_(bodyCoefficients(mesh, coeffDict())),
     motion_(bodyDict_, initialState(mesh, bodyDict_), mesh.time()),
     patches_(coeffDict().get<wordRes>("patches")),
-    innerDistance_(coeffDict().get<scalar>("innerDistance")),
-    outerDistance_(coeffDict().get<scalar>("outerDistance")),
+    innerDistance_(sediment::readNonNegative(coeffDict(), "innerDistance")),
+    outerDistance_(sediment::readPositive(coeffDict(), "outerDistance")),
     test_(coeffDict().lookupOrDefault("test", false)),
     forcesDict_(coeffDict().subOrEmptyDict("forces")),
     scale_

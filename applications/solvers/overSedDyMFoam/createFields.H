@@ -114,6 +114,7 @@ volScalarField alpha
     mesh
 );
 #include "checkAlpha.H"
+#include "checkInputs.H"
 
 volScalarField beta
 (

@@ -59,6 +59,7 @@ Description
 #include "fluxReconstructor.H"
 #include "oversetFaceInterpolation.H"
 #include "solutionGuard.H"
+#include "lastGoodState.H"
 #include "sixDoFRigidBodyMotionSedSolver.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -89,6 +90,9 @@ int main(int argc, char *argv[])
     #include "CourantNos.H"
     #include "setInitialDeltaT.H"
 
+    // Written in place of the fields of a step that fails
+    lastGoodState stepStart(mesh);
+
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
     Info<< "\nStarting time loop\n" << endl;
@@ -98,6 +102,8 @@ int main(int argc, char *argv[])
         #include "readControls.H"
         #include "CourantNos.H"
         #include "setDeltaT.H"
+
+        stepStart.store();
 
         ++runTime;
 
@@ -147,8 +153,17 @@ int main(int argc, char *argv[])
             runTime.writeNow();
             Info<< nl << "Stopped by signal " << sig << " at time "
                 << runTime.timeName() << " (written)" << nl << endl;
-            return 128 + sig;
+
+            // Not a return from main: argList's destructor would exit with 0
+            Pstream::exit(128 + sig);
         }
+    }
+
+    // The end time is always kept, also when a restart from an odd time
+    // puts it off the write interval
+    if (runTime.timeIndex() > runTime.startTimeIndex() && !runTime.writeTime())
+    {
+        runTime.writeNow();
     }
 
     Info<< "End\n" << endl;

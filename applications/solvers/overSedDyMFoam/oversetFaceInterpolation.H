@@ -186,27 +186,32 @@ public:
             outOfDate_ = false;
         }
 
+        // All face values from the unmodified field first: a receptor may
+        // also be a donor of another fringe face
         const interpolationCellPoint<vector> interpolator(HbyA);
+        vectorField Uface(faces_.size(), Zero);
+        forAll(faces_, i)
+        {
+            const point& fc = mesh_.faceCentres()[faces_[i]];
+            forAll(donors_[i], j)
+            {
+                Uface[i] +=
+                    weights_[i][j]*interpolator.interpolate(fc, donors_[i][j]);
+            }
+        }
+
         const vectorField& Sf = mesh_.Sf();
         const scalarField& magSf = mesh_.magSf();
+        vectorField& HbyAcells = HbyA.primitiveFieldRef();
 
         forAll(faces_, i)
         {
             const label facei = faces_[i];
-            const point& fc = mesh_.faceCentres()[facei];
-
-            vector Uface(Zero);
-            forAll(donors_[i], j)
-            {
-                Uface +=
-                    weights_[i][j]*interpolator.interpolate(fc, donors_[i][j]);
-            }
-
             const vector n(Sf[facei]/magSf[facei]);
-            vector& Ur = HbyA.primitiveFieldRef()[receptors_[i]];
-            const vector& Uc = HbyA.primitiveField()[calculated_[i]];
+            vector& Ur = HbyAcells[receptors_[i]];
+            const vector& Uc = HbyAcells[calculated_[i]];
 
-            Ur += n*(2*(Uface & n) - (Uc & n) - (Ur & n));
+            Ur += n*(2*(Uface[i] & n) - (Uc & n) - (Ur & n));
         }
     }
 };

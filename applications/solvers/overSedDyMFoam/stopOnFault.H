@@ -5,17 +5,6 @@ if (guard.faulted())
 {
     const scalar failedTime = runTime.value();
 
-    alpha == alpha.oldTime();
-    beta == scalar(1) - alpha;
-    Ua == Ua.oldTime();
-    Ub == Ub.oldTime();
-    p_rbgh == p_rbgh.oldTime();
-    if (rheology.dilatancy())
-    {
-        pa == pa.oldTime();
-    }
-    U == alpha*Ua + beta*Ub;
-
     if (mesh.moving())
     {
         mesh.movePoints(mesh.oldPoints());
@@ -23,15 +12,6 @@ if (guard.faulted())
     if (bodyMotion)
     {
         bodyMotion->restoreStepStart();
-    }
-
-    // Fluxes consistent with the restored velocities (a restart reads them)
-    phia = fvc::flux(Ua);
-    phib = fvc::flux(Ub);
-    if (mesh.dynamic())
-    {
-        Uaf() = fvc::interpolate(Ua);
-        Ubf() = fvc::interpolate(Ub);
     }
 
     runTime.setTime(runTime.value() - runTime.deltaTValue(), runTime.timeIndex() - 1);
@@ -52,13 +32,23 @@ if (guard.faulted())
     lastGood.add("fault", guard.fault());
     lastGood.add("failedAtTime", failedTime);
 
-    runTime.writeNow();
+    // The start time holds the user's initial conditions: only mark it
+    const bool startTime = (runTime.timeIndex() == runTime.startTimeIndex());
+    if (!startTime)
+    {
+        // Mesh, body state and function objects, then the fields as they
+        // were at the start of the step over those of the failed one
+        runTime.writeNow();
+        stepStart.write();
+    }
     lastGood.regIOobject::write();
 
     FatalErrorInFunction
         << guard.fault().c_str() << nl
         << "    at time " << failedTime << "; the last good time "
-        << runTime.timeName() << " is written (marked by "
+        << runTime.timeName()
+        << (startTime ? " is the start time, left as it was" : " is written")
+        << " (marked by "
         << runTime.timeName()/"uniform"/"lastGood" << ")" << nl
         << exit(FatalError);
 }

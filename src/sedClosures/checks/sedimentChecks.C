@@ -14,8 +14,124 @@ License
 
 #include "sedimentChecks.H"
 #include "error.H"
+#include "Switch.H"
+#include "OStringStream.H"
+#include "FlatOutput.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// The entry of key (which must exist) as it is written in the file
+Foam::string entryText(const Foam::entry& e)
+{
+    using namespace Foam;
+
+    if (!e.isStream())
+    {
+        return "(a dictionary)";
+    }
+
+    OStringStream os;
+    const ITstream& is = e.stream();
+    forAll(is, i)
+    {
+        os  << (i ? " " : "") << is[i];
+    }
+    return os.str();
+}
+
+
+// Mandatory single number; anything else is reported with validRange
+Foam::scalar readNumber
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const Foam::string& validRange
+)
+{
+    using namespace Foam;
+
+    sediment::requireEntry(dict, key, validRange);
+
+    const entry& e = *dict.findEntry(key, keyType::REGEX);
+    if (e.isStream())
+    {
+        const ITstream& is = e.stream();
+        if (is.size() == 1 && is[0].isNumber())
+        {
+            return is[0].number();
+        }
+    }
+
+    sediment::badValue(dict, key, entryText(e), validRange + " (a number)");
+    return 0;
+}
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+void Foam::sediment::requireEntry
+(
+    const dictionary& dict,
+    const word& key,
+    const string& valid
+)
+{
+    if (!dict.found(key))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Missing keyword '" << key << "' in " << dict.name() << nl
+            << "    valid: " << valid.c_str() << nl
+            << "    keywords found: " << flatOutput(dict.toc()) << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+bool Foam::sediment::readSwitch(const dictionary& dict, const word& key)
+{
+    const string valid("on/off (yes/no, true/false)");
+
+    requireEntry(dict, key, valid);
+
+    const entry& e = *dict.findEntry(key, keyType::REGEX);
+    if (e.isStream())
+    {
+        const ITstream& is = e.stream();
+        if (is.size() == 1 && is[0].isWord())
+        {
+            const Switch sw(is[0].wordToken(), true);
+            if (sw.valid())
+            {
+                return bool(sw);
+            }
+        }
+    }
+
+    badValue(dict, key, entryText(e), valid);
+    return false;
+}
+
+
+void Foam::sediment::badValue
+(
+    const dictionary& dict,
+    const word& key,
+    const string& value,
+    const string& validRange
+)
+{
+    FatalIOErrorInFunction(dict)
+        << "Invalid value '" << value.c_str() << "' for keyword '" << key
+        << "' in " << dict.name() << nl
+        << "    valid: " << validRange.c_str() << nl
+        << exit(FatalIOError);
+}
+
 
 void Foam::sediment::badValue
 (
@@ -39,7 +155,7 @@ Foam::scalar Foam::sediment::readPositive
     const word& key
 )
 {
-    const scalar value = dict.get<scalar>(key);
+    const scalar value = readNumber(dict, key, key + " > 0");
     if (!(value > 0))
     {
         badValue(dict, key, value, key + " > 0");
@@ -65,7 +181,7 @@ Foam::scalar Foam::sediment::readNonNegative
     const word& key
 )
 {
-    const scalar value = dict.get<scalar>(key);
+    const scalar value = readNumber(dict, key, key + " >= 0");
     if (!(value >= 0))
     {
         badValue(dict, key, value, key + " >= 0");
@@ -93,16 +209,14 @@ Foam::scalar Foam::sediment::readInOpenRange
     scalar upper
 )
 {
-    const scalar value = dict.get<scalar>(key);
+    const string validRange
+    (
+        Foam::name(lower) + " < " + key + " < " + Foam::name(upper)
+    );
+    const scalar value = readNumber(dict, key, validRange);
     if (!(value > lower && value < upper))
     {
-        badValue
-        (
-            dict,
-            key,
-            value,
-            Foam::name(lower) + " < " + key + " < " + Foam::name(upper)
-        );
+        badValue(dict, key, value, validRange);
     }
     return value;
 }

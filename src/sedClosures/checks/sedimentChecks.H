@@ -13,7 +13,10 @@ License
 Description
     Checked reading of scalar dictionary entries.  Each failure is a
     FatalIOError that names the dictionary file, the keyword, the value read
-    and the valid range.
+    and the valid range.  A missing mandatory keyword is reported with what
+    is valid and the keywords that the dictionary does have (a misspelt
+    keyword shows up there); a value that is not a number is reported with
+    the valid range as well.
 
 SourceFiles
     sedimentChecks.C
@@ -31,6 +34,18 @@ namespace Foam
 {
 namespace sediment
 {
+
+//- FatalIOError unless key is in dict: names the file, the keyword, what
+//- is valid and the keywords found in the dictionary
+void requireEntry
+(
+    const dictionary& dict,
+    const word& key,
+    const string& valid
+);
+
+//- Mandatory switch: on/off, yes/no, true/false
+bool readSwitch(const dictionary& dict, const word& key);
 
 //- Mandatory entry, must be > 0
 scalar readPositive(const dictionary& dict, const word& key);
@@ -69,6 +84,15 @@ void badValue
     const dictionary& dict,
     const word& key,
     scalar value,
+    const string& validRange
+);
+
+//- FatalIOError: value (as written) of key is not in the stated range
+void badValue
+(
+    const dictionary& dict,
+    const word& key,
+    const string& value,
     const string& validRange
 );
 

@@ -13,7 +13,8 @@ License
 Description
     Run-time selection helper shared by the closure families: reads the
     model name under a keyword and returns the constructor from the table,
-    or a FatalIOError naming the file, the keyword and the valid models.
+    or a FatalIOError naming the file, the keyword and the valid models
+    (also when the keyword is missing).
 
 \*---------------------------------------------------------------------------*/
 
@@ -22,6 +23,9 @@ Description
 
 #include "dictionary.H"
 #include "error.H"
+#include "OStringStream.H"
+#include "FlatOutput.H"
+#include "sedimentChecks.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -38,6 +42,13 @@ typename ConstructorTable::mapped_type selectConstructor
     const ConstructorTable& table
 )
 {
+    if (!dict.found(key))
+    {
+        OStringStream valid;
+        valid << "one of " << flatOutput(table.sortedToc());
+        requireEntry(dict, key, valid.str());
+    }
+
     const word modelType(dict.get<word>(key));
 
     Info<< "    " << key << ": " << modelType << endl;

@@ -27,7 +27,7 @@ Foam::sediment::granularRheology::granularRheology
     const phase& phaseb
 )
 :
-    on_(dict.get<bool>("granularRheology")),
+    on_(readSwitch(dict, "granularRheology")),
     dilatancy_(on_ && dict.lookupOrDefault<bool>("granularDilatancy", false)),
     relaxPa_(dilatancy_ ? readPositive(dict, "relaxPa", 1) : 1)
 {

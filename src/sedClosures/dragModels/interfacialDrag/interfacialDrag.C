@@ -25,6 +25,38 @@ Foam::sediment::interfacialDrag::dispersedPhaseNames
 });
 
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// dragPhase (default a): an invalid name is reported with the keyword
+Foam::sediment::interfacialDrag::dispersedPhase readDragPhase
+(
+    const Foam::dictionary& dict
+)
+{
+    using namespace Foam;
+    using sediment::interfacialDrag;
+
+    const word name(dict.lookupOrDefault<word>("dragPhase", "a"));
+
+    if (!interfacialDrag::dispersedPhaseNames.found(name))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Invalid value '" << name << "' for keyword 'dragPhase' in "
+            << dict.name() << nl
+            << "    valid: one of "
+            << flatOutput(interfacialDrag::dispersedPhaseNames.sortedToc())
+            << nl << exit(FatalIOError);
+    }
+
+    return interfacialDrag::dispersedPhaseNames[name];
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::sediment::interfacialDrag::interfacialDrag
@@ -34,10 +66,7 @@ Foam::sediment::interfacialDrag::interfacialDrag
     const phase& phaseb
 )
 :
-    dragPhase_
-    (
-        dispersedPhaseNames.getOrDefault("dragPhase", dict, dispersedPhase::a)
-    )
+    dragPhase_(readDragPhase(dict))
 {
     Info<< "Interfacial drag (" << dict.name() << ")" << nl
         << "    dragPhase: " << dispersedPhaseNames[dragPhase_] << endl;

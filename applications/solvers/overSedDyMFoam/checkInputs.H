@@ -1,0 +1,108 @@
+/*---------------------------------------------------------------------------*\
+  overSedDyMFoam: two-phase sediment transport with moving rigid bodies
+  on OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of overSedDyMFoam.
+
+    overSedDyMFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See the file LICENSE.
+
+Description
+    Checks of the case set-up that the libraries cannot make themselves,
+    included in createFields.H after checkAlpha.H, before the first time
+    step:
+
+    - system/controlDict: solutionChecks (solutionGuard.H) has only known
+      keywords, maxVelocity > 0, maxNonConvergedSteps an integer >= 0;
+      deltaT > 0, and with adjustTimeStep maxCo, maxAlphaCo, maxDeltaT > 0;
+    - the boundary values of alpha.a lie in [0, alphaMax] (checkAlpha.H
+      checks the internal field).
+
+    (The fields the mesh itself needs, pointDisplacement and on an overset
+    mesh zoneID, are checked by the motion solver
+    sixDoFRigidBodyMotionSedSolver: the mesh is built before this file.)
+
+    Each mistake is a FatalIOError that names the file, the keyword and
+    what is valid.
+
+\*---------------------------------------------------------------------------*/
+
+{
+    const dictionary& controlDict = runTime.controlDict();
+
+    // solutionChecks of solutionGuard.H: a misspelt keyword would silently
+    // fall back to the default
+    if (controlDict.found("solutionChecks"))
+    {
+        const dictionary& checks = controlDict.subDict("solutionChecks");
+        const wordList validKeys({"maxVelocity", "maxNonConvergedSteps"});
+
+        for (const word& key : checks.toc())
+        {
+            if (!validKeys.found(key))
+            {
+                FatalIOErrorInFunction(checks)
+                    << "Unknown keyword '" << key << "' in " << checks.name()
+                    << nl << "    valid keywords: " << flatOutput(validKeys)
+                    << nl << exit(FatalIOError);
+            }
+        }
+
+        sediment::readPositive(checks, "maxVelocity", 1e3);
+
+        const scalar nSteps =
+            sediment::readNonNegative(checks, "maxNonConvergedSteps", 20);
+        if (nSteps != scalar(label(nSteps)))
+        {
+            sediment::badValue
+            (
+                checks,
+                "maxNonConvergedSteps",
+                nSteps,
+                "an integer >= 0"
+            );
+        }
+    }
+
+    // Time step (readControls.H)
+    sediment::readPositive(controlDict, "deltaT");
+    if (controlDict.lookupOrDefault("adjustTimeStep", false))
+    {
+        sediment::readPositive(controlDict, "maxCo", 1);
+        sediment::readPositive(controlDict, "maxAlphaCo", 1);
+        sediment::readPositive(controlDict, "maxDeltaT", GREAT);
+    }
+
+    // Boundary values of alpha.a (coupled patches hold neighbour cell
+    // values, checked with the internal field)
+    forAll(alpha.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& alphap = alpha.boundaryField()[patchi];
+
+        if (alphap.coupled() || alphap.empty())
+        {
+            continue;
+        }
+
+        const scalar alphaLow = min(alphap);
+        const scalar alphaHigh = max(alphap);
+
+        if (alphaLow < 0 || alphaHigh > alphaMax)
+        {
+            FatalIOError
+            (
+                FUNCTION_NAME, __FILE__, __LINE__, alpha.objectPath(), -1, -1
+            )
+                << "Value of " << alpha.name() << " on patch '"
+                << alphap.patch().name() << "' (boundaryField "
+                << alphap.patch().name() << ", type " << alphap.type()
+                << ") outside [0, alphaMax = " << alphaMax
+                << "] (alphaMax from " << ppProperties.name() << ")" << nl
+                << "    min " << alphaLow << ", max " << alphaHigh << nl
+                << exit(FatalIOError);
+        }
+    }
+}

@@ -1,0 +1,77 @@
+"""Small cases shared by test_badInput.py, test_faults.py and
+test_signals.py: the 1-D settling column (100 cells) and the M0 falling
+sphere (768 cells, moving body), with helpers to edit the controls and to
+list the time directories."""
+
+import pathlib
+import re
+import shutil
+
+from conftest import PROJECT, copy_case, run
+
+SPHERE_TUTORIAL = PROJECT / "tutorialsDyM" / "FallingSphereMorphing"
+OVERSET_TUTORIAL = PROJECT / "tutorialsDyM" / "FallingSphereOverset"
+
+
+def set_controls(case, **entries):
+    """Replace (or add) top-level entries of system/controlDict."""
+    path = pathlib.Path(case) / "system" / "controlDict"
+    text = path.read_text()
+    for key, value in entries.items():
+        line = f"{key} {value};"
+        text, n = re.subn(rf"(?m)^{key}\s+[^;]*;", line, text)
+        if n == 0:
+            text += "\n" + line + "\n"
+    path.write_text(text)
+
+
+def add_to_control(case, text):
+    """Add entries (e.g. a solutionChecks dictionary) to system/controlDict
+    before its functions."""
+    path = pathlib.Path(case) / "system" / "controlDict"
+    old = path.read_text()
+    if "\nfunctions" in old:
+        path.write_text(old.replace("\nfunctions", "\n" + text + "\nfunctions", 1))
+    else:
+        path.write_text(old + "\n" + text + "\n")
+
+
+def edit(path, old, new):
+    """Replace the first occurrence of old in a file, which must have it."""
+    path = pathlib.Path(path)
+    text = path.read_text()
+    assert old in text, f"{old!r} not in {path}"
+    path.write_text(text.replace(old, new, 1))
+
+
+def time_dirs(case):
+    """Numeric time directories of a case other than 0/, sorted by time."""
+    return sorted((p.name for p in pathlib.Path(case).iterdir()
+                   if p.is_dir() and re.fullmatch(r"[0-9.eE+-]+", p.name)
+                   and float(p.name) != 0), key=float)
+
+
+def build_column(root):
+    """The settling column of tests/cases with its mesh."""
+    column = copy_case("settlingColumn", root)
+    run("blockMesh", column, log="log.blockMesh")
+    return column
+
+
+def build_sphere(root):
+    """The FallingSphereMorphing tutorial on its M0 mesh, 0/ from 0.orig."""
+    sphere = pathlib.Path(root) / "sphere"
+    sphere.mkdir()
+    for sub in ("system", "constant", "0.orig"):
+        shutil.copytree(SPHERE_TUTORIAL / sub, sphere / sub)
+    shutil.rmtree(sphere / "constant" / "polyMesh", ignore_errors=True)
+    run(f"./Allrun.pre -case '{sphere}' M0", SPHERE_TUTORIAL)
+    shutil.copytree(sphere / "0.orig", sphere / "0")
+    set_controls(sphere, startFrom="startTime")
+    return sphere
+
+
+def copy(template, dest):
+    """Copy a built template to dest and return it."""
+    shutil.copytree(template, dest)
+    return pathlib.Path(dest)

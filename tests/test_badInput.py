@@ -1,0 +1,352 @@
+"""Bad input: each case introduces ONE mistake into a small valid case and
+checks that overSedDyMFoam refuses it before the first time step:
+
+- the exit status is non-zero and the run ends with a FOAM FATAL (IO) ERROR,
+  not with a crash (no stack trace of a signal or an abort);
+- the message names the file, the keyword and what is valid (the list of
+  models, the valid range, the valid patch names, ...);
+- no time directory besides 0/ was written.
+
+Templates (each built once, every case copies one):
+- column: the 1-D settling column of tests/cases/settlingColumn (100 cells),
+  a few steps of 1e-3 s, written every step;
+- rheology: the same column with the mu(I) rheology switched on;
+- sphere: the M0 mesh (768 cells) of tutorialsDyM/FallingSphereMorphing with
+  its 6-DoF body, a few steps of 1e-4 s, written every step.
+The unmodified templates run to their end and write every step
+(test_template_runs), so that the 'no new time directory' check can fail.
+"""
+
+import shutil
+
+import pytest
+
+from conftest import run
+from smallCases import (OVERSET_TUTORIAL, SPHERE_TUTORIAL, build_column,
+                        build_sphere, copy, set_controls, time_dirs)
+
+# The mu(I) rheology on the column: friction, shear-induced pressure and
+# effective fluid viscosity all active
+RHEOLOGY_ON = """FoamFile { version 2.0; format ascii; class dictionary; object granularRheologyProperties; }
+granularRheology    on;
+FrictionModel       MuI;
+PPressureModel      MuIPPressure;
+FluidViscosityModel Einstein;
+mus                 0.4;
+mu2                 0.7;
+I0                  0.3;
+Dsmall              1e-6;
+alphaMaxG           0.625;
+Bphi                0.31;
+"""
+
+
+@pytest.fixture(scope="module")
+def templates(tmp_path_factory):
+    root = tmp_path_factory.mktemp("badInputTemplates")
+
+    column = build_column(root)
+    set_controls(column, endTime="0.003", deltaT="1e-3", adjustTimeStep="no",
+                 writeControl="timeStep", writeInterval="1")
+
+    rheology = copy(column, root / "rheology")
+    (rheology / "constant" / "granularRheologyProperties").write_text(
+        RHEOLOGY_ON)
+    schemes = rheology / "system" / "fvSchemes"
+    schemes.write_text(schemes.read_text().replace(
+        "default none;", "default none;\n"
+        "    div((((alpha.a*nu)+nuFra)*dev2(T(grad(U.a))))) Gauss linear;"))
+
+    sphere = build_sphere(root)
+    set_controls(sphere, endTime="3e-4", deltaT="1e-4", adjustTimeStep="no",
+                 writeControl="timeStep", writeInterval="1")
+    return {"column": column, "rheology": rheology, "sphere": sphere}
+
+
+# Mistakes ------------------------------------------------------------------
+
+def replace(rel, old, new):
+    """Edit: replace the first occurrence of old in the file rel (which must
+    contain it: the mistake must really be made)."""
+    def edit(case):
+        path = case / rel
+        text = path.read_text()
+        assert old in text, f"{old!r} not in {rel}"
+        path.write_text(text.replace(old, new, 1))
+    return edit
+
+
+def remove(rel):
+    def edit(case):
+        (case / rel).unlink()
+    return edit
+
+
+TRANSPORT = "constant/transportProperties"
+INTERFACIAL = "constant/interfacialProperties"
+PP = "constant/ppProperties"
+RHEOLOGY = "constant/granularRheologyProperties"
+DYNAMIC = "constant/dynamicMeshDict"
+CONTROL = "system/controlDict"
+
+# (id, template, edit, strings the message must contain: the file, the
+#  keyword, what is valid)
+MISTAKES = [
+    # transportProperties
+    ("missing phasea rho", "column",
+     replace(TRANSPORT, "phasea { rho 2650; ", "phasea { "),
+     ["transportProperties", "phasea", "'rho'", "rho > 0"]),
+    ("misspelt rhoo", "column",
+     replace(TRANSPORT, "phasea { rho 2650;", "phasea { rhoo 2650;"),
+     ["transportProperties", "phasea", "'rho'", "rho > 0", "rhoo"]),
+    ("missing phaseb nu", "column",
+     replace(TRANSPORT, "phaseb { rho 1000; nu 1e-6;", "phaseb { rho 1000;"),
+     ["transportProperties", "phaseb", "'nu'", "nu > 0"]),
+    ("zero density phasea", "column",
+     replace(TRANSPORT, "rho 2650", "rho 0"),
+     ["transportProperties", "'rho'", "rho > 0"]),
+    ("negative density phaseb", "column",
+     replace(TRANSPORT, "rho 1000", "rho -1000"),
+     ["transportProperties", "'rho'", "-1000", "rho > 0"]),
+    ("zero fluid viscosity", "column",
+     replace(TRANSPORT, "nu 1e-6", "nu 0"),
+     ["transportProperties", "phaseb", "'nu'", "nu > 0"]),
+    ("negative sediment viscosity", "column",
+     replace(TRANSPORT, "nu 0;", "nu -1e-6;"),
+     ["transportProperties", "phasea", "'nu'", "nu >= 0"]),
+    ("zero grain diameter", "column",
+     replace(TRANSPORT, "d 1e-4; hExp", "d 0; hExp"),
+     ["transportProperties", "phasea", "'d'", "d > 0"]),
+    ("negative diameter phaseb", "column",
+     replace(TRANSPORT, "nu 1e-6; d 1e-4;", "nu 1e-6; d -1e-4;"),
+     ["transportProperties", "phaseb", "'d'", "d > 0"]),
+    ("non-numeric density", "column",
+     replace(TRANSPORT, "rho 2650", "rho heavy"),
+     ["transportProperties", "'rho'", "heavy", "rho > 0 (a number)"]),
+    ("zero nuMax", "column",
+     replace(TRANSPORT, "nuMax 1", "nuMax 0"),
+     ["transportProperties", "'nuMax'", "nuMax > 0"]),
+    # interfacialProperties
+    ("unknown drag model", "column",
+     replace(INTERFACIAL, "dragModela GidaspowSchillerNaumann",
+             "dragModela Stokes"),
+     ["interfacialProperties", "dragModela", "Stokes", "Ergun",
+      "GidaspowSchillerNaumann"]),
+    ("missing drag model", "column",
+     replace(INTERFACIAL, "dragModela GidaspowSchillerNaumann;", ""),
+     ["interfacialProperties", "Missing keyword 'dragModela'", "Ergun",
+      "GidaspowSchillerNaumann"]),
+    ("invalid dragPhase", "column",
+     replace(INTERFACIAL, "dragPhase a", "dragPhase c"),
+     ["interfacialProperties", "dragPhase", "'c'", "blended"]),
+    # ppProperties
+    ("unknown ppModel", "column",
+     replace(PP, "ppModel JohnsonJackson", "ppModel Johnson"),
+     ["ppProperties", "ppModel", "Johnson", "JohnsonJackson", "none"]),
+    ("alphaMinFriction >= alphaMax", "column",
+     replace(PP, "alphaMinFriction 0.56", "alphaMinFriction 0.625"),
+     ["ppProperties", "'alphaMinFriction'", "0 < alphaMinFriction < 0.625"]),
+    ("alphaMax above 1", "column",
+     replace(PP, "alphaMax 0.625", "alphaMax 1.2"),
+     ["ppProperties", "'alphaMax'", "0 < alphaMax < 1"]),
+    ("negative Fr", "column",
+     replace(PP, "Fr 0.1", "Fr -0.1"),
+     ["ppProperties", "'Fr'", "Fr >= 0"]),
+    ("zero eta0", "column",
+     replace(PP, "eta0 3", "eta0 0"),
+     ["ppProperties", "'eta0'", "eta0 > 0"]),
+    # granularRheologyProperties
+    ("unknown FrictionModel", "rheology",
+     replace(RHEOLOGY, "FrictionModel       MuI;", "FrictionModel Coulomb;"),
+     ["granularRheologyProperties", "FrictionModel", "Coulomb", "MuIv",
+      "none"]),
+    ("unknown PPressureModel", "rheology",
+     replace(RHEOLOGY, "PPressureModel      MuIPPressure;",
+             "PPressureModel MuIPressure;"),
+     ["granularRheologyProperties", "PPressureModel", "MuIPressure",
+      "MuIPPressure", "MuIvPPressure"]),
+    ("unknown FluidViscosityModel", "rheology",
+     replace(RHEOLOGY, "FluidViscosityModel Einstein;",
+             "FluidViscosityModel Krieger;"),
+     ["granularRheologyProperties", "FluidViscosityModel", "Krieger",
+      "BoyerEtAl", "Einstein"]),
+    ("misspelt granularRheology switch", "rheology",
+     replace(RHEOLOGY, "granularRheology    on;", "granularRheolgy on;"),
+     ["granularRheologyProperties", "'granularRheology'", "on/off",
+      "granularRheolgy"]),
+    ("mu2 < mus", "rheology",
+     replace(RHEOLOGY, "mu2                 0.7;", "mu2 0.3;"),
+     ["granularRheologyProperties", "'mu2'", "mu2 >= mus = 0.4"]),
+    ("zero I0", "rheology",
+     replace(RHEOLOGY, "I0                  0.3;", "I0 0;"),
+     ["granularRheologyProperties", "'I0'", "I0 > 0"]),
+    ("alphaMaxG outside (0,1)", "rheology",
+     replace(RHEOLOGY, "alphaMaxG           0.625;", "alphaMaxG 62.5;"),
+     ["granularRheologyProperties", "'alphaMaxG'", "0 < alphaMaxG < 1"]),
+    # initial fields
+    ("alpha.a above alphaMax", "column",
+     replace("0/alpha.a", "uniform 0.1", "uniform 0.7"),
+     ["0/alpha.a", "Initial alpha.a", "max 0.7", "[0, alphaMax = 0.625]"]),
+    ("negative alpha.a", "column",
+     replace("0/alpha.a", "uniform 0.1", "uniform -0.01"),
+     ["0/alpha.a", "Initial alpha.a", "min -0.01", "[0, alphaMax = 0.625]"]),
+    ("alpha.a boundary value above alphaMax", "column",
+     replace("0/alpha.a", "top { type zeroGradient; }",
+             "top { type fixedValue; value uniform 0.7; }"),
+     ["0/alpha.a", "boundaryField top", "max 0.7", "[0, alphaMax = 0.625]"]),
+    # controlDict
+    ("non-positive maxVelocity", "column",
+     replace(CONTROL, "functions", "solutionChecks { maxVelocity 0; }\n"
+             "functions"),
+     ["controlDict", "solutionChecks", "'maxVelocity'", "maxVelocity > 0"]),
+    ("misspelt solutionChecks keyword", "column",
+     replace(CONTROL, "functions", "solutionChecks { maxVelocty 10; }\n"
+             "functions"),
+     ["controlDict", "solutionChecks", "'maxVelocty'", "maxVelocity",
+      "maxNonConvergedSteps"]),
+    ("fractional maxNonConvergedSteps", "column",
+     replace(CONTROL, "functions", "solutionChecks { maxNonConvergedSteps 2.5; }"
+             "\nfunctions"),
+     ["controlDict", "solutionChecks", "'maxNonConvergedSteps'",
+      "an integer >= 0"]),
+    ("zero deltaT", "column",
+     replace(CONTROL, "deltaT 1e-3;", "deltaT 0;"),
+     ["controlDict", "'deltaT'", "deltaT > 0"]),
+    ("zero maxCo", "column",
+     replace(CONTROL, "maxCo           0.2;",
+             "maxCo 0; adjustTimeStep yes;"),
+     ["controlDict", "'maxCo'", "maxCo > 0"]),
+    # moving body: the function object forcesSed and the motion solver
+    ("forcesSed patch does not exist", "sphere",
+     replace(CONTROL, "patches         (sphere);", "patches (sphre);"),
+     ["controlDict", "patches", "sphre", "walls"]),
+    ("motion-solver patch does not exist", "sphere",
+     replace(DYNAMIC, "patches         (sphere);", "patches (sphre);"),
+     ["dynamicMeshDict", "patches", "sphre", "walls"]),
+    ("zero mass", "sphere",
+     replace(DYNAMIC, "rhoObject       1120;",
+             "mass 0; centreOfMass (0 0 0); momentOfInertia (2e-8 2e-8 2e-8);"),
+     ["dynamicMeshDict", "'mass'", "mass > 0"]),
+    ("negative mass", "sphere",
+     replace(DYNAMIC, "rhoObject       1120;",
+             "mass -0.002; centreOfMass (0 0 0);"
+             " momentOfInertia (2e-8 2e-8 2e-8);"),
+     ["dynamicMeshDict", "'mass'", "mass > 0"]),
+    ("zero momentOfInertia component", "sphere",
+     replace(DYNAMIC, "rhoObject       1120;",
+             "mass 0.002; centreOfMass (0 0 0);"
+             " momentOfInertia (2e-8 0 2e-8);"),
+     ["dynamicMeshDict", "'momentOfInertia'", "principal moments > 0"]),
+    ("both mass and rhoObject", "sphere",
+     replace(DYNAMIC, "rhoObject       1120;",
+             "rhoObject 1120; mass 0.002;"),
+     ["dynamicMeshDict", "'mass'", "'rhoObject'", "one of them"]),
+    ("negative rhoObject", "sphere",
+     replace(DYNAMIC, "rhoObject       1120;", "rhoObject -1120;"),
+     ["dynamicMeshDict", "'rhoObject'", "rhoObject > 0"]),
+    ("innerDistance >= outerDistance", "sphere",
+     replace(DYNAMIC, "innerDistance   0.005;", "innerDistance 0.05;"),
+     ["dynamicMeshDict", "'innerDistance'", "'outerDistance'",
+      "0 <= innerDistance < outerDistance"]),
+    ("missing outerDistance", "sphere",
+     replace(DYNAMIC, "outerDistance   0.049;", ""),
+     ["dynamicMeshDict", "Missing keyword 'outerDistance'",
+      "outerDistance > 0", "innerDistance"]),
+    ("unknown motion solver", "sphere",
+     replace(DYNAMIC, "motionSolver        sixDoFRigidBodyMotion;",
+             "motionSolver sixDoFRigidBody;"),
+     ["dynamicMeshDict", "motionSolver", "sixDoFRigidBody",
+      "sixDoFRigidBodyMotion"]),
+    ("missing pointDisplacement", "sphere",
+     remove("0/pointDisplacement"),
+     ["0/pointDisplacement", "dynamicMeshDict", "motionSolver",
+      "sixDoFRigidBodyMotion", "pointVectorField", "every patch"]),
+]
+
+
+def check_refused(case, name, expected):
+    """Run the solver on a case with a mistake: it must stop before the first
+    time step with a message that has every string of expected."""
+    proc = run("overSedDyMFoam", case, log="log.overSedDyMFoam",
+               check=False, timeout=60)
+    out = proc.stdout
+    fatal = out[out.find("FOAM FATAL"):] if "FOAM FATAL" in out else out[-3000:]
+    print(fatal)
+    assert proc.returncode != 0, f"{name}: the solver accepted it"
+    assert "FOAM FATAL" in out, fatal
+    # a clean stop, not a crash (signal, abort)
+    assert "printStack" not in out and "sigFpe" not in out, fatal
+    missing = [s for s in expected if s not in fatal]
+    assert not missing, f"{name}: {missing} not in the message:\n{fatal}"
+    assert time_dirs(case) == [], f"{name}: wrote {time_dirs(case)}"
+    return fatal
+
+
+@pytest.mark.parametrize("template", ["column", "rheology", "sphere"])
+def test_template_runs(templates, tmp_path, template):
+    """The unmodified templates run and write every time step."""
+    case = copy(templates[template], tmp_path / template)
+    run("overSedDyMFoam", case, log="log.overSedDyMFoam", timeout=120)
+    assert len(time_dirs(case)) == 3, time_dirs(case)
+
+
+@pytest.mark.parametrize("name,template,edit,expected", MISTAKES,
+                         ids=[m[0] for m in MISTAKES])
+def test_bad_input(templates, tmp_path, name, template, edit, expected):
+    case = copy(templates[template], tmp_path / "case")
+    edit(case)
+    check_refused(case, name, expected)
+
+
+# Overset mesh without zoneID -----------------------------------------------
+
+# The 6-DoF body of the falling sphere on the overset mesh of
+# tutorialsDyM/FallingSphereOverset (only as far as the start-up checks)
+OVERSET_DYNAMIC = """FoamFile { version 2.0; format ascii; class dictionary; object dynamicMeshDict; }
+dynamicFvMesh       dynamicOversetFvMesh;
+motionSolverLibs    (sixDoFRigidBodyMotionSedFoam);
+motionSolver        sixDoFRigidBodyMotion;
+sixDoFRigidBodyMotionCoeffs
+{
+    patches (sphere); innerDistance 100; outerDistance 101; rhoObject 1120;
+    solver { type Newmark; }
+}
+"""
+
+
+@pytest.fixture(scope="module")
+def overset(tmp_path_factory):
+    """The M0/M0 overset mesh built by the tutorial's Allrun.pre (skipped
+    if that does not work) with the sphere's material properties."""
+    case = tmp_path_factory.mktemp("overset") / "overset"
+    (case / "system").mkdir(parents=True)
+    for name in ("controlDict", "fvSchemes", "fvSolution"):
+        shutil.copy(OVERSET_TUTORIAL / "system" / name, case / "system")
+    proc = run(f"./Allrun.pre -case '{case}' M0 M0", OVERSET_TUTORIAL,
+               check=False, timeout=300)
+    if proc.returncode != 0 or not (case / "0" / "zoneID").is_file():
+        pytest.skip("the overset mesh (tutorialsDyM/FallingSphereOverset/"
+                    f"Allrun.pre) does not build:\n{proc.stdout[-1000:]}")
+    for name in ("g", "transportProperties", "ppProperties",
+                 "interfacialProperties", "granularRheologyProperties"):
+        shutil.copy(SPHERE_TUTORIAL / "constant" / name, case / "constant")
+    (case / "constant" / "dynamicMeshDict").write_text(OVERSET_DYNAMIC)
+    return case
+
+
+def test_overset_without_zoneID(overset, tmp_path):
+    case = copy(overset, tmp_path / "case")
+    (case / "0" / "zoneID").unlink()
+    check_refused(case, "overset without zoneID",
+                  ["Missing field file zoneID", "dynamicMeshDict",
+                   "dynamicOversetFvMesh",
+                   "volScalarField", "setFields"])
+
+
+def test_overset_with_zoneID_passes_that_check(overset, tmp_path):
+    """Control: with zoneID the same case gets past the check (and stops at
+    the next missing file, pointDisplacement, which it does not have)."""
+    case = copy(overset, tmp_path / "case")
+    fatal = check_refused(case, "overset without pointDisplacement",
+                          ["0/pointDisplacement"])
+    assert "file zoneID" not in fatal

@@ -1,0 +1,261 @@
+#!/usr/bin/python3
+"""Post-processing of the YADE cylinder runs (validation/yade/results/<case>/).
+
+    /usr/bin/python3 validation/yade/post.py [resultsDir] [--bins N]
+
+Groups the cases by everything but the seed (e.g. L20_W7, L40_W7) and writes, in
+<resultsDir>/summary/:
+  stress_theta_<group>.csv   mean and RMS spread over seeds of sigma_N/(rho g d) and sigma_T, per seed columns
+  height_<group>.csv         cylinder height (dz/d) vs time: mean, RMS spread, per seed
+  summary.csv / summary.md   per case and per group: peak sigma_N and its angle, mean forces, final height,
+                             cost (wall/cpu s per simulated s)
+  fig_stress_theta.png, fig_height.png, fig_force_fixed.png, fig_profile.png, fig_fields_<group>.png
+"""
+import os, sys, re, json, glob, math
+import numpy as np
+import matplotlib
+matplotlib.use('Agg')
+import matplotlib.pyplot as plt
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+args = [a for a in sys.argv[1:] if not a.startswith('--')]
+RES = os.path.abspath(args[0]) if args else os.path.join(HERE, 'results')
+REBIN = None
+if '--bins' in sys.argv:
+    REBIN = int(sys.argv[sys.argv.index('--bins') + 1])
+OUT = os.path.join(RES, 'summary')
+os.makedirs(OUT, exist_ok=True)
+
+PAPER_DEM_PEAK = 66.0     # paper Sec. 4.4: YADE sigma_N peak / (rho g d), peak "between 20 and 30 deg"
+PAPER_DEM_PEAK_THETA = 30.0
+
+
+def read_csv(path):
+    if not os.path.exists(path):
+        return None
+    a = np.genfromtxt(path, delimiter=',', names=True)
+    return a if a.size > 1 else None
+
+
+def rms_spread(a, axis=0):
+    """RMS deviation from the mean over seeds (population std); 0 for a single seed."""
+    return np.sqrt(np.mean((a - a.mean(axis=axis, keepdims=True)) ** 2, axis=axis))
+
+
+cases = {}
+for dd in sorted(glob.glob(os.path.join(RES, '*', ''))):
+    name = os.path.basename(os.path.dirname(dd))
+    m = re.match(r'L([\d.]+)_W([\d.]+)_s(\d+)(_.*)?$', name)
+    if not m:
+        continue
+    group = 'L%s_W%s%s' % (m.group(1), m.group(2), m.group(4) or '')
+    c = dict(name=name, group=group, L=float(m.group(1)), W=float(m.group(2)), seed=int(m.group(3)), dir=dd)
+    c['stress'] = read_csv(os.path.join(dd, 'stress_theta.csv'))
+    c['height'] = read_csv(os.path.join(dd, 'cyl_height.csv'))
+    c['force'] = read_csv(os.path.join(dd, 'force_fixed.csv'))
+    c['profile'] = read_csv(os.path.join(dd, 'profile_fixed.csv'))
+    c['fields'] = os.path.join(dd, 'fields_fixed.csv') if os.path.exists(os.path.join(dd, 'fields_fixed.csv')) else None
+    for k, f in (('sumfix', 'summary_fixed.json'), ('pfix', 'params_fixed.json'), ('pfree', 'params_freed.json')):
+        p = os.path.join(dd, f)
+        c[k] = json.load(open(p)) if os.path.exists(p) else None
+    tp = os.path.join(dd, 'timing.csv')
+    c['timing'] = {}
+    if os.path.exists(tp):
+        import csv
+        for rr in csv.DictReader(open(tp)):
+            # a phase resumed from a checkpoint appears several times: sum the pieces
+            t = c['timing'].setdefault(rr['phase'], dict(wall=0.0, cpu=0.0, sim=0.0))
+            t['wall'] += float(rr['wall_s'])
+            t['cpu'] += float(rr.get('cpu_s', rr['wall_s']))
+            t['sim'] += float(rr['sim_s'])
+            t['bodies'] = int(rr['bodies'])
+    cases[name] = c
+
+if not cases:
+    raise SystemExit('no case found in %s' % RES)
+groups = sorted(set(c['group'] for c in cases.values()), key=lambda g: (float(g.split('_')[0][1:]), g))
+print('cases:', ', '.join(sorted(cases)))
+
+
+def rebin(th, s, n):
+    if n is None or n >= len(th):
+        return th, s
+    f = len(th) // n
+    return th[:n * f].reshape(n, f).mean(1), s[:n * f].reshape(n, f).mean(1)
+
+
+rows, grows = [], []
+figS, axS = plt.subplots(figsize=(7.5, 4.8))
+figH, axH = plt.subplots(figsize=(7.5, 4.8))
+colors = plt.rcParams['axes.prop_cycle'].by_key()['color']
+for gi, g in enumerate(groups):
+    col = colors[gi % len(colors)]
+    cs = sorted([c for c in cases.values() if c['group'] == g], key=lambda c: c['seed'])
+    # ---------------------------------------------------------------- stress
+    st = [c for c in cs if c['stress'] is not None]
+    peakm = thm = float('nan')
+    if st:
+        th = st[0]['stress']['theta_deg']
+        SN = np.array([rebin(th, c['stress']['sigmaN_over_rhogd'], REBIN)[1] for c in st])
+        ST = np.array([rebin(th, c['stress']['sigmaT_over_rhogd'], REBIN)[1] for c in st])
+        thb = rebin(th, th, REBIN)[0]
+        mN, sN, mT, sT = SN.mean(0), rms_spread(SN), ST.mean(0), rms_spread(ST)
+        k = int(np.argmax(mN))
+        peakm, thm = mN[k], thb[k]
+        hdr = ['theta_deg', 'sigmaN_mean', 'sigmaN_rms_spread', 'sigmaT_mean', 'sigmaT_rms_spread'] + \
+              ['sigmaN_s%d' % c['seed'] for c in st]
+        np.savetxt(os.path.join(OUT, 'stress_theta_%s.csv' % g), np.c_[thb, mN, sN, mT, sT, SN.T],
+                   delimiter=',', header=','.join(hdr), comments='', fmt='%.5g')
+        for c, s in zip(st, SN):
+            axS.plot(thb, s, color=col, lw=0.6, alpha=0.5)
+        axS.plot(thb, mN, color=col, lw=2, label='%s mean of %d (peak %.1f at %+.0f deg)' % (g, len(st), peakm, thm))
+        axS.fill_between(thb, mN - sN, mN + sN, color=col, alpha=0.15)
+        for c, s in zip(st, SN):
+            kk = int(np.argmax(s))
+            c['peak'], c['peakTheta'] = s[kk], thb[kk]
+    # ---------------------------------------------------------------- height
+    hs = [c for c in cs if c['height'] is not None]
+    hm_end = hs_end = float('nan')
+    if hs:
+        tmax = min(c['height']['t_s'][-1] for c in hs)
+        tg = np.linspace(0, tmax, 301)
+        Z = np.array([np.interp(tg, np.r_[0, c['height']['t_s']], np.r_[0, c['height']['dz_cyl_d']]) for c in hs])
+        zm, zs = Z.mean(0), rms_spread(Z)
+        hm_end, hs_end = zm[-1], zs[-1]
+        hdr = ['t_s', 'dz_mean_d', 'dz_rms_spread_d'] + ['dz_s%d_d' % c['seed'] for c in hs]
+        np.savetxt(os.path.join(OUT, 'height_%s.csv' % g), np.c_[tg, zm, zs, Z.T], delimiter=',',
+                   header=','.join(hdr), comments='', fmt='%.5g')
+        for c, z in zip(hs, Z):
+            axH.plot(tg, z, color=col, lw=0.6, alpha=0.6)
+            c['dzEnd'] = z[-1]
+        axH.plot(tg, zm, color=col, lw=2, label='%s mean of %d' % (g, len(hs)))
+        axH.fill_between(tg, zm - zs, zm + zs, color=col, alpha=0.15)
+    # ---------------------------------------------------------------- per case rows
+    for c in cs:
+        sf = c['sumfix'] or {}
+        tm = c['timing']
+        simall = sum(v['sim'] for v in tm.values())
+        wall = sum(v['wall'] for v in tm.values())
+        cpu = sum(v['cpu'] for v in tm.values())
+        flow = [v for k, v in tm.items() if k in ('fixed', 'freed')]
+        fsim = sum(v['sim'] for v in flow)
+        rows.append([c['name'], g, c['seed'], c.get('peak', float('nan')), c.get('peakTheta', float('nan')),
+                     sf.get('Fx_per_span', float('nan')), sf.get('Fz_per_span', float('nan')),
+                     sf.get('t_avg_s', float('nan')), sf.get('phiBulk', float('nan')),
+                     (c['pfree'] or {}).get('meta', {}).get('rhoCyl', float('nan')),
+                     c.get('dzEnd', float('nan')),
+                     c['height']['t_s'][-1] if c['height'] is not None else float('nan'),
+                     wall, cpu, simall,
+                     sum(v['wall'] for v in flow) / fsim if fsim else float('nan'),
+                     sum(v['cpu'] for v in flow) / fsim if fsim else float('nan')])
+    sel = [r for r in rows if r[1] == g]
+    arr = lambda j: np.array([r[j] for r in sel], dtype=float)
+    grows.append([g, len(sel), peakm, thm, np.nanmean(arr(3)), rms_spread(arr(3)[~np.isnan(arr(3))]) if np.any(~np.isnan(arr(3))) else float('nan'),
+                  np.nanmean(arr(4)), np.nanmean(arr(5)), np.nanmean(arr(6)), hm_end, hs_end, np.nanmean(arr(15)), np.nanmean(arr(16))])
+
+axS.axhline(PAPER_DEM_PEAK, color='k', ls=':', lw=1)
+axS.plot([PAPER_DEM_PEAK_THETA], [PAPER_DEM_PEAK], 'k*', ms=10, label='paper YADE peak (66 at ~30 deg)')
+axS.set_xlabel(r'$\theta$ [deg]  (0 = upstream stagnation point, >0 towards the bottom)')
+axS.set_ylabel(r'$\sigma_N/(\rho_s g d)$')
+axS.set_xlim(-180, 180)
+axS.set_xticks(range(-180, 181, 45))
+axS.grid(alpha=0.3)
+axS.legend(fontsize=7)
+figS.tight_layout()
+figS.savefig(os.path.join(OUT, 'fig_stress_theta.png'), dpi=130)
+axH.set_xlabel('t after release [s]')
+axH.set_ylabel(r'$(z_c - z_{c,0})/d$')
+axH.grid(alpha=0.3)
+axH.legend(fontsize=7)
+figH.tight_layout()
+figH.savefig(os.path.join(OUT, 'fig_height.png'), dpi=130)
+
+# ------------------------------------------------------------------------ force time series, profiles
+fig, ax = plt.subplots(2, 1, figsize=(7.5, 6), sharex=True)
+for gi, g in enumerate(groups):
+    for c in [c for c in cases.values() if c['group'] == g and c['force'] is not None]:
+        f = c['force']
+        ax[0].plot(f['t_s'], f['Fx_per_span_Npm'], color=colors[gi % len(colors)], lw=0.6)
+        ax[1].plot(f['t_s'], f['Fz_per_span_Npm'], color=colors[gi % len(colors)], lw=0.6,
+                   label='%s' % c['name'])
+ax[0].set_ylabel('drag Fx / W [N/m]')
+ax[1].set_ylabel('lift Fz / W [N/m]')
+ax[1].set_xlabel('t since start of driving (fixed cylinder) [s]')
+for a in ax:
+    a.grid(alpha=0.3)
+ax[1].legend(fontsize=6, ncol=2)
+fig.tight_layout()
+fig.savefig(os.path.join(OUT, 'fig_force_fixed.png'), dpi=130)
+
+fig, ax = plt.subplots(1, 3, figsize=(10, 4.5), sharey=True)
+for gi, g in enumerate(groups):
+    for c in [c for c in cases.values() if c['group'] == g and c['profile'] is not None]:
+        p = c['profile']
+        if not np.any(p['phi'] > 0):      # domain too short for the |x - x_c| > 2D window
+            continue
+        col = colors[gi % len(colors)]
+        ax[0].plot(p['ux_over_u0'], p['z_d'], color=col, lw=0.8)
+        ax[1].plot(p['phi'], p['z_d'], color=col, lw=0.8)
+        ax[2].plot(p['szz_over_rhogd'], p['z_d'], color=col, lw=0.8, label=c['name'])
+ax[0].set_xlabel(r'$u_x/u_0$ (|x-x_c| > 2D)')
+ax[1].set_xlabel(r'$\phi$')
+ax[2].set_xlabel(r'$\sigma_{zz}/(\rho_s g d)$')
+ax[0].set_ylabel('z/d')
+for a in ax:
+    a.grid(alpha=0.3)
+ax[2].legend(fontsize=6)
+fig.tight_layout()
+fig.savefig(os.path.join(OUT, 'fig_profile.png'), dpi=130)
+
+# ------------------------------------------------------------------------ fields (seed average)
+for g in groups:
+    fl = [c['fields'] for c in cases.values() if c['group'] == g and c['fields']]
+    if not fl:
+        continue
+    A = [np.genfromtxt(f, delimiter=',', names=True) for f in fl]
+    x, z = A[0]['x_rel_d'], A[0]['z_d']
+    xs, zs = np.unique(x), np.unique(z)
+    sh = (len(xs), len(zs))
+    meanf = lambda k: np.mean([a[k] for a in A], axis=0).reshape(sh)
+    fig, ax = plt.subplots(1, 3, figsize=(13, 4.2))
+    cyl = [c for c in cases.values() if c['group'] == g and c['pfix']][0]['pfix']['params']
+    zc = cyl['H'] - cyl['hOverD'] * cyl['DOverd']
+    for a, (k, lab, cm) in zip(ax, [('p_over_rhogd', r'$p/(\rho_s g d)$', 'viridis'),
+                                    ('ux_over_u0', r'$u_x/u_0$', 'RdBu_r'),
+                                    ('uz_over_u0', r'$u_z/u_0$', 'RdBu_r')]):
+        v = meanf(k)
+        if cm == 'RdBu_r':
+            vmax = np.nanpercentile(np.abs(v - (1 if k == 'ux_over_u0' else 0)), 99)
+            kw = dict(vmin=(1 if k == 'ux_over_u0' else 0) - vmax, vmax=(1 if k == 'ux_over_u0' else 0) + vmax)
+        else:
+            kw = {}
+        im = a.pcolormesh(xs, zs, v.T, cmap=cm, shading='auto', **kw)
+        a.add_patch(plt.Circle((0, zc), cyl['DOverd'] / 2, color='w', ec='k'))
+        a.set_aspect('equal')
+        a.set_xlabel('(x - x_c)/d')
+        a.set_title('%s  %s (%d seeds)' % (g, lab, len(A)), fontsize=9)
+        plt.colorbar(im, ax=a, shrink=0.8)
+    ax[0].set_ylabel('z/d')
+    fig.tight_layout()
+    fig.savefig(os.path.join(OUT, 'fig_fields_%s.png' % g), dpi=130)
+    plt.close(fig)
+
+# ------------------------------------------------------------------------ tables
+hdr = ['case', 'group', 'seed', 'peak_sigmaN', 'peak_theta_deg', 'Fx_per_span_Npm', 'Fz_per_span_Npm', 't_avg_s',
+       'phi_bulk', 'rho_cyl', 'dz_end_d', 't_freed_s', 'wall_s_total', 'cpu_s_total', 'sim_s_total',
+       'wall_per_sim_s_flow', 'cpu_per_sim_s_flow']
+with open(os.path.join(OUT, 'summary.csv'), 'w') as f:
+    f.write(','.join(hdr) + '\n')
+    for r in rows:
+        f.write(','.join(str(v) if isinstance(v, str) else '%.5g' % v for v in r) + '\n')
+ghdr = ['group', 'n', 'peak_of_mean', 'theta_of_peak_of_mean', 'mean_of_peaks', 'rms_of_peaks', 'mean_peak_theta',
+        'Fx_per_span', 'Fz_per_span', 'dz_end_mean_d', 'dz_end_rms_d', 'wall_per_sim_s', 'cpu_per_sim_s']
+with open(os.path.join(OUT, 'summary.md'), 'w') as f:
+    f.write('| ' + ' | '.join(ghdr) + ' |\n|' + '---|' * len(ghdr) + '\n')
+    for r in grows:
+        f.write('| ' + ' | '.join(str(v) if isinstance(v, (str, int)) else '%.3g' % v for v in r) + ' |\n')
+    f.write('\n| ' + ' | '.join(hdr) + ' |\n|' + '---|' * len(hdr) + '\n')
+    for r in rows:
+        f.write('| ' + ' | '.join(str(v) if isinstance(v, (str, int)) else '%.3g' % v for v in r) + ' |\n')
+print(open(os.path.join(OUT, 'summary.md')).read())
+print('written to', OUT)

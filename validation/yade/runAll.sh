@@ -1,0 +1,50 @@
+#!/bin/bash
+# Production driver for the YADE cylinder reference (paper Sec. 4.4).
+# Runs, one after another (never two YADE processes at once), for every domain length in LS and
+# every seed in SEEDS: prepare -> fixed -> freed  (cylflow.py phase=all), then the post-processing.
+#
+#   cd /work/main && mkdir -p validation/yade/results && nohup validation/yade/runAll.sh > validation/yade/results/runAll.out 2>&1 &
+#
+# Environment overrides (defaults in brackets):
+#   LS      domain lengths in grain diameters      ["20 40"]
+#   SEEDS   random packings                        ["1 2 3 4"]
+#   EXTRA   extra key=value for cylflow.py          [""]   e.g. EXTRA="tFreed=8 rhoCyl=2500 tag=rho2500"
+#   YADE    YADE executable                         [yade]
+#   OUTDIR  where results/ and states/ are written  [this directory]
+# Re-running the same command continues where it stopped: finished phases are skipped and an
+# interrupted phase restarts from its last checkpoint (states/<case>/<phase>_ckpt.yade.gz).
+set -u
+HERE=$(cd "$(dirname "$0")" && pwd)
+LS=${LS:-"20 40"}
+SEEDS=${SEEDS:-"1 2 3 4"}
+EXTRA=${EXTRA:-""}
+YADE=${YADE:-yade}
+OUTDIR=${OUTDIR:-$HERE}
+RES="$OUTDIR/results"
+mkdir -p "$RES/logs"
+LOG="$RES/runAll.log"
+
+# one YADE at a time: a second runAll.sh refuses to start
+exec 9>"$HERE/.runAll.lock"
+if ! flock -n 9; then
+    echo "another runAll.sh is running (lock $HERE/.runAll.lock)"; exit 1
+fi
+
+echo "$(date '+%F %T') runAll start: LS='$LS' SEEDS='$SEEDS' EXTRA='$EXTRA' host=$(hostname) nproc=$(nproc)" | tee -a "$LOG"
+for L in $LS; do
+    for s in $SEEDS; do
+        out="$RES/logs/L${L}_s${s}${EXTRA:+_$(echo "$EXTRA" | tr ' =/' '_-_')}.out"
+        for attempt in 1 2; do
+            t0=$(date +%s)
+            echo "$(date '+%F %T') start L=$L seed=$s attempt=$attempt: $YADE -j1 -n -x cylflow.py phase=all seed=$s L=$L $EXTRA" | tee -a "$LOG"
+            # shellcheck disable=SC2086
+            ( cd "$HERE" && nice -n 19 "$YADE" -j1 -n -x cylflow.py phase=all seed="$s" L="$L" outDir="$OUTDIR" $EXTRA ) >> "$out" 2>&1
+            rc=$?
+            t1=$(date +%s)
+            echo "$(date '+%F %T') end   L=$L seed=$s rc=$rc wall=$((t1 - t0)) s (log $out)" | tee -a "$LOG"
+            [ $rc -eq 0 ] && break      # a failed attempt is retried once; it resumes from the checkpoint
+        done
+    done
+done
+/usr/bin/python3 "$HERE/post.py" "$RES" >> "$LOG" 2>&1
+echo "$(date '+%F %T') runAll done; summary in $RES/summary/" | tee -a "$LOG"
