@@ -15,6 +15,7 @@ License
 #include "rigidBodyGeometry.H"
 #include "PstreamReduceOps.H"
 #include "SubField.H"
+#include "primitivePatch.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -24,12 +25,37 @@ Foam::rigidBodyGeometry::rigidBodyGeometry
     const labelUList& patchIDs
 )
 :
+    rigidBodyGeometry(mesh, patchIDs, mesh.points())
+{}
+
+
+Foam::rigidBodyGeometry::rigidBodyGeometry
+(
+    const polyMesh& mesh,
+    const labelUList& patchIDs,
+    const pointField& points
+)
+:
     volume_(0),
     centroid_(Zero),
     secondMoment_(Zero),
     openness_(0)
 {
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+
+    // Face areas and centres of the patches at the given points
+    PtrList<vectorField> faceAreas(pbm.size());
+    PtrList<vectorField> faceCentres(pbm.size());
+    for (const label patchi : patchIDs)
+    {
+        const primitivePatch placed
+        (
+            SubList<face>(mesh.faces(), pbm[patchi].size(), pbm[patchi].start()),
+            points
+        );
+        faceAreas.set(patchi, new vectorField(placed.faceAreas()));
+        faceCentres.set(patchi, new vectorField(placed.faceCentres()));
+    }
 
     // Geometric directions: mask 1 (geometric) or 0 (empty)
     const Vector<label>& geomD = mesh.geometricD();
@@ -48,10 +74,10 @@ Foam::rigidBodyGeometry::rigidBodyGeometry
 
     for (const label patchi : patchIDs)
     {
-        const vectorField Sf(pbm[patchi].faceAreas());
+        const vectorField& Sf = faceAreas[patchi];
         const scalarField magSf(mag(Sf));
         sumA += sum(magSf);
-        sumACf += sum(magSf*pbm[patchi].faceCentres());
+        sumACf += sum(magSf*faceCentres[patchi]);
         sumSf += sum(Sf);
     }
 
@@ -67,8 +93,8 @@ Foam::rigidBodyGeometry::rigidBodyGeometry
 
     for (const label patchi : patchIDs)
     {
-        const vectorField r(pbm[patchi].faceCentres() - x0);
-        const scalarField rgSf(cmptMultiply(r, mask) & pbm[patchi].faceAreas());
+        const vectorField r(faceCentres[patchi] - x0);
+        const scalarField rgSf(cmptMultiply(r, mask) & faceAreas[patchi]);
 
         sumV += sum(rgSf);
         sumR += sum(r*rgSf);

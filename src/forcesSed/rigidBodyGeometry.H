@@ -73,6 +73,15 @@ public:
         //- reduced; processor patches must not be listed)
         rigidBodyGeometry(const polyMesh& mesh, const labelUList& patchIDs);
 
+        //- The same with the patch faces placed at the given mesh points
+        //- (e.g. the undisplaced points0 of a motion solver)
+        rigidBodyGeometry
+        (
+            const polyMesh& mesh,
+            const labelUList& patchIDs,
+            const pointField& points
+        );
+
 
     // Member Functions
 

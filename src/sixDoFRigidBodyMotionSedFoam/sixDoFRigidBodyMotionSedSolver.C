@@ -19,6 +19,8 @@ License
 #include "pointConstraints.H"
 #include "pointFields.H"
 #include "uniformDimensionedFields.H"
+#include "points0MotionSolver.H"
+#include "pointIOField.H"
 #include "forcesSed.H"
 #include "rigidBodyGeometry.H"
 #include "sedimentChecks.H"
@@ -82,6 +84,27 @@ Foam::dictionary initialState
 
     return coeffs;
 }
+
+
+bool restartStateFound(const Foam::polyMesh& mesh)
+{
+    return Foam::IOobject
+    (
+        "sixDoFRigidBodyMotionState",
+        mesh.time().timeName(),
+        "uniform",
+        mesh,
+        Foam::IOobject::READ_IF_PRESENT,
+        Foam::IOobject::NO_WRITE,
+        false
+    ).typeHeaderOk<Foam::IOdictionary>(true);
+}
+
+
+// sixDoFRigidBodyMotion::updateAcceleration relaxes the acceleration on all
+// but the first call in the process (a function-static flag), also when the
+// run is a restart whose state holds the acceleration to relax against
+bool firstAccelerationUpdateInProcess = true;
 
 
 // The fields the mesh needs before any field is read, reported with what
@@ -201,7 +224,10 @@ Foam::dictionary Foam::sixDoFRigidBodyMotionSedSolver::bodyCoefficients
     (
         mesh.boundaryMesh().patchSet(patches).sortedToc()
     );
-    const rigidBodyGeometry body(mesh, patchIDs);
+    // The body as it is in the undisplaced mesh (points0): the initial
+    // centre of mass of the motion, also on a restart from a moved mesh
+    const pointIOField points0(points0MotionSolver::points0IO(mesh));
+    const rigidBodyGeometry body(mesh, patchIDs, points0);
 
     if (!body.closed())
     {
@@ -452,7 +478,8 @@ Foam::sixDoFRigidBodyMotionSedSolver::sixDoFRigidBodyMotionSedSolver
     lastMoment_(Zero),
     lastTimeValue_(mesh.time().value()),
     stateToWrite_(false),
-    restoredStepStart_(false)
+    restoredStepStart_(false),
+    restarted_(restartStateFound(mesh))
 {
     checkCoefficients();
     calcScale();
@@ -543,11 +570,27 @@ void Foam::sixDoFRigidBodyMotionSedSolver::solve()
         M += forces.momentTotal();
     }
 
+    // A restart continues exactly: the first, unrelaxed acceleration of the
+    // process is given the relaxed value of the uninterrupted run (exact
+    // without restraints, whose force is then relaxed too)
+    vector Fupdate(F);
+    vector Mupdate(M);
+    if (firstAccelerationUpdateInProcess && restarted_)
+    {
+        const scalar aRelax =
+            coeffDict().lookupOrDefault<scalar>("accelerationRelaxation", 1);
+        const sixDoFRigidBodyMotionState& state = motion_.state();
+
+        Fupdate = aRelax*F + (1 - aRelax)*m*state.a();
+        Mupdate = aRelax*M + (1 - aRelax)*(state.Q() & state.tau());
+    }
+    firstAccelerationUpdateInProcess = false;
+
     motion_.update
     (
         firstIter,
-        F,
-        M,
+        Fupdate,
+        Mupdate,
         runTime.deltaTValue(),
         runTime.deltaT0Value()
     );

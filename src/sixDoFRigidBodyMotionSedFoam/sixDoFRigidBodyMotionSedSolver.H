@@ -199,6 +199,9 @@ class sixDoFRigidBodyMotionSedSolver
         //- current one
         bool restoredStepStart_;
 
+        //- The motion state was read from uniform/ (a restart)
+        bool restarted_;
+
 
     // Private Member Functions
 

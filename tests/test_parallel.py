@@ -1,0 +1,120 @@
+"""Parallel runs and restarts of a moving body (FOAM_SIGFPE on, conftest).
+
+The M0 falling sphere of tutorialsDyM/FallingSphereMorphing (768 cells,
+6-DoF body), 0-0.12 s at maxCo 0.2, fields written with 17 significant
+digits (exact round trip of a double), every 0.04 s:
+
+- decomposePar + mpirun -np 2: the body trajectory equals the serial one.
+  Not bit for bit: the parallel sums (gSum of the forces, the inner
+  products of the linear solvers) add in another order and GAMG
+  agglomerates each processor's part, so the pressure differs from the
+  serial one within the solver tolerance (1e-8 absolute residual); the
+  trajectories agree to about 4e-8 relative, the bound is the 1e-6 asked
+  for.
+- a serial run stopped at 0.04 s and restarted (startFrom latestTime, body
+  state from 0.04/uniform) gives the uninterrupted trajectory to 1e-8
+  relative; the same for the 2-rank run restarted from processor*/0.04.
+  (OpenFOAM's sixDoFRigidBodyMotion leaves the first acceleration of a
+  process unrelaxed; the motion solver compensates for it on a restart,
+  without which the velocity jumps by 7e-4 relative in the first step.)
+"""
+
+import pathlib
+
+import numpy as np
+import pytest
+
+from conftest import run
+from smallCases import build_sphere, copy, set_controls
+
+END = "0.12"
+STOP = "0.04"
+
+
+def trajectory(case):
+    """(t, z, w) of the body from all state.dat files of the case."""
+    rows = []
+    for path in sorted((pathlib.Path(case) / "postProcessing"
+                        / "sixDoFRigidBodyMotion").glob("*/state.dat"),
+                       key=lambda p: float(p.parent.name)):
+        data = np.loadtxt(path, comments="#", ndmin=2)
+        rows.append(data[:, [0, 3, 6]])
+    data = np.vstack(rows)
+    # a restart's file starts after the stop time: keep the last value per t
+    _, last = np.unique(data[::-1, 0], return_index=True)
+    data = data[::-1][last]
+    return data[:, 0], data[:, 1], data[:, 2]
+
+
+def relative_difference(a, b):
+    ta, za, wa = trajectory(a)
+    tb, zb, wb = trajectory(b)
+    assert ta.size == tb.size and np.allclose(ta, tb, rtol=0, atol=1e-12), \
+        "different time steps"
+    dz = np.max(np.abs((za - za[0]) - (zb - zb[0]))) / np.max(np.abs(za - za[0]))
+    dw = np.max(np.abs(wa - wb)) / np.max(np.abs(wa))
+    return dz, dw
+
+
+@pytest.fixture(scope="module")
+def sphere(tmp_path_factory):
+    root = tmp_path_factory.mktemp("parallel")
+    case = build_sphere(root)
+    set_controls(case, endTime=END, writeControl="adjustableRunTime",
+                 writeInterval=STOP, writePrecision="17", timePrecision="10")
+    return case
+
+
+@pytest.fixture(scope="module")
+def serial(sphere, tmp_path_factory):
+    case = copy(sphere, tmp_path_factory.mktemp("serial") / "case")
+    run("overSedDyMFoam", case, log="log.overSedDyMFoam", timeout=600)
+    return case
+
+
+def run_parallel(case, log):
+    run("mpirun -np 2 overSedDyMFoam -parallel", case, log=log, timeout=600)
+
+
+@pytest.fixture(scope="module")
+def parallel(sphere, tmp_path_factory):
+    case = copy(sphere, tmp_path_factory.mktemp("parallel2") / "case")
+    run("decomposePar", case, log="log.decomposePar")
+    run_parallel(case, "log.overSedDyMFoam")
+    return case
+
+
+def test_two_ranks_follow_the_serial_trajectory(serial, parallel):
+    dz, dw = relative_difference(serial, parallel)
+    print(f"2 ranks against serial: displacement {dz:.2e}, velocity {dw:.2e}")
+    assert dz < 1e-6 and dw < 1e-6
+
+
+def test_parallel_run_writes_the_motion_state(parallel):
+    for proc in ("processor0", "processor1"):
+        state = pathlib.Path(parallel) / proc / END / "uniform" \
+            / "sixDoFRigidBodyMotionState"
+        assert state.is_file(), state
+
+
+def test_serial_restart_continues_exactly(serial, sphere, tmp_path):
+    case = copy(sphere, tmp_path / "restart")
+    set_controls(case, endTime=STOP)
+    run("overSedDyMFoam", case, log="log.first")
+    set_controls(case, endTime=END, startFrom="latestTime")
+    run("overSedDyMFoam", case, log="log.restart")
+    dz, dw = relative_difference(serial, case)
+    print(f"serial restart: displacement {dz:.2e}, velocity {dw:.2e}")
+    assert dz < 1e-8 and dw < 1e-8
+
+
+def test_parallel_restart_continues_exactly(parallel, sphere, tmp_path):
+    case = copy(sphere, tmp_path / "restart")
+    set_controls(case, endTime=STOP)
+    run("decomposePar", case, log="log.decomposePar")
+    run_parallel(case, "log.first")
+    set_controls(case, endTime=END, startFrom="latestTime")
+    run_parallel(case, "log.restart")
+    dz, dw = relative_difference(parallel, case)
+    print(f"parallel restart: displacement {dz:.2e}, velocity {dw:.2e}")
+    assert dz < 1e-8 and dw < 1e-8
