@@ -393,6 +393,12 @@ public:
             vector momentTotal() const;
 
             //- Body volume from the patch geometry
+            //- Fluid density rho^f
+            scalar rhoFluid() const
+            {
+                return rhoFluid_;
+            }
+
             scalar bodyVolume() const
             {
                 return V_;

@@ -479,7 +479,13 @@ Foam::sixDoFRigidBodyMotionSedSolver::sixDoFRigidBodyMotionSedSolver
     lastTimeValue_(mesh.time().value()),
     stateToWrite_(false),
     restoredStepStart_(false),
-    restarted_(restartStateFound(mesh))
+    restarted_(restartStateFound(mesh)),
+    addedMassCoefficient_
+    (
+        coeffDict().found("addedMassCoefficient")
+      ? sediment::readNonNegative(coeffDict(), "addedMassCoefficient")
+      : 0
+    )
 {
     checkCoefficients();
     calcScale();
@@ -553,6 +559,7 @@ void Foam::sixDoFRigidBodyMotionSedSolver::solve()
     vector F(m*g);
     vector M(m*(motion_.momentArm() ^ g));
 
+    scalar addedMass = 0;
     if (!test_)
     {
         // Eqs. 17-21 about the current centre of rotation
@@ -568,6 +575,8 @@ void Foam::sixDoFRigidBodyMotionSedSolver::solve()
 
         F += forces.forceTotal();
         M += forces.momentTotal();
+
+        addedMass = addedMassCoefficient_*forces.rhoFluid()*forces.bodyVolume();
     }
 
     // A restart continues exactly: the first, unrelaxed acceleration of the
@@ -575,14 +584,21 @@ void Foam::sixDoFRigidBodyMotionSedSolver::solve()
     // without restraints, whose force is then relaxed too)
     vector Fupdate(F);
     vector Mupdate(M);
+
+    // Added-mass estimate on both sides of Eq. 23, (m + A) a = F + A a*: the
+    // base class takes a = Fupdate/m
+    if (addedMass > 0)
+    {
+        Fupdate = m/(m + addedMass)*(F + addedMass*motion_.state().a());
+    }
     if (firstAccelerationUpdateInProcess && restarted_)
     {
         const scalar aRelax =
             coeffDict().lookupOrDefault<scalar>("accelerationRelaxation", 1);
         const sixDoFRigidBodyMotionState& state = motion_.state();
 
-        Fupdate = aRelax*F + (1 - aRelax)*m*state.a();
-        Mupdate = aRelax*M + (1 - aRelax)*(state.Q() & state.tau());
+        Fupdate = aRelax*Fupdate + (1 - aRelax)*m*state.a();
+        Mupdate = aRelax*Mupdate + (1 - aRelax)*(state.Q() & state.tau());
     }
     firstAccelerationUpdateInProcess = false;
 

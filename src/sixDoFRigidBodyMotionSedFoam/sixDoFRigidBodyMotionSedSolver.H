@@ -111,8 +111,18 @@ Usage
         CofGvelocity   | uniformVectorField receiving the body velocity | no | none
         writeState     | Write postProcessing/.../state.dat       | no       | true
         forces         | Sub-dictionary passed to forcesSed (field names, rhoFluid) | no | empty
+        addedMassCoefficient | C_a of the added-mass estimate of the body update, >= 0 (0.5 sphere, 1 cylinder) | no | 0
         rho, rhoInf    | Stock keys of kinematic solvers: ignored (the pressures are dynamic) | no |
     \endtable
+    Light bodies: with addedMassCoefficient C_a > 0 the body update solves
+    (m + A) a = F + A a* with A = C_a rho_f V and a* the acceleration of the
+    last update, instead of m a = F (Eq. 23).  Both sides carry the same
+    estimate, so the converged acceleration is that of Eq. 23; the estimate
+    only removes the explicit added-mass instability of bodies lighter than
+    about the displaced fluid.  Use it with accelerationRelaxation 1 and
+    PIMPLE { moveMeshOuterCorrectors yes; nOuterCorrectors 3; } so that the
+    body is updated, and converges, within each time step.
+
     The remaining keys (solver, constraints, restraints,
     accelerationRelaxation, accelerationDamping, report, orientation,
     velocity, ...) are those of OpenFOAM's sixDoFRigidBodyMotion.
@@ -201,6 +211,9 @@ class sixDoFRigidBodyMotionSedSolver
 
         //- The motion state was read from uniform/ (a restart)
         bool restarted_;
+
+        //- Added-mass coefficient C_a of the coupled body update
+        scalar addedMassCoefficient_;
 
 
     // Private Member Functions

@@ -9,6 +9,19 @@
 tmp<fvVectorMatrix> tUaEqn;
 tmp<fvVectorMatrix> tUbEqn;
 
+// U div(phi_abs) of a phase, in the cells whose continuity is solved (not
+// in overset interpolated or hole cells, where div(phi) is not zero by
+// construction and would act as a spurious source)
+const auto continuitySource =
+    [&](const surfaceScalarField& phik, const volVectorField& Uk)
+    {
+        return fvm::Sp
+        (
+            interpolatedCells*cellMask*fvc::div(fvc::absolute(phik, Uk)),
+            Uk
+        );
+    };
+
 // Fluid: tau^f = 2 rho_b nu^eff S^f (Eqs. 4-5, not weighted by beta)
 {
     const volScalarField rBeta(1/max(beta, alphaSmall));
@@ -17,7 +30,6 @@ tmp<fvVectorMatrix> tUbEqn;
     (
         fvm::ddt(Ub)
       + fvm::div(phib, Ub, "div(phi.b,U.b)")
-      - fvm::Sp(fvc::div(fvc::absolute(phib, Ub)), Ub)
       - rBeta
        *(
             fvm::laplacian(fvc::interpolate(nuEffb), Ub)
@@ -25,8 +37,10 @@ tmp<fvVectorMatrix> tUbEqn;
         )
     );
 
+    // Fluid only: div(phi) = 0, the conservative form of pimpleFoam
     if (sedimentPresent)
     {
+        tUbEqn.ref() -= continuitySource(phib, Ub);
         tUbEqn.ref() += fvm::Sp(alpha*K/rhob, Ub);
     }
 
@@ -40,7 +54,7 @@ if (sedimentPresent)
     (
         fvm::ddt(Ua)
       + fvm::div(phia, Ua, "div(phi.a,U.a)")
-      - fvm::Sp(fvc::div(fvc::absolute(phia, Ua)), Ua)
+      - continuitySource(phia, Ua)
       + fvm::Sp(beta*K/rhoa, Ua)
     );
 
