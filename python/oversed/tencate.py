@@ -48,7 +48,11 @@ def errors(t, w, dz, window=T_WINDOW):
     Eq36       |w_exp - w_sim|/|w_exp| 100 at t = 0.125, 0.27, 0.54 s, the
                experiment interpolated there;
     w_max      the largest |w| of the simulation (terminal velocity) and its
-               error against U_MAX in per cent.
+               error against U_MAX in per cent;
+    RMSE_w_shifted, shift
+               RMSE_w of the simulation shifted in time by the shift (in
+               [-0.1, 0.1] s, 1 ms steps) that minimises it: the paper's
+               "RMSE corrected" (initial-time correction, Appendix B.1).
     """
     tv, wv = velocity_series()
     tp, dzp = position_series()
@@ -60,8 +64,14 @@ def errors(t, w, dz, window=T_WINDOW):
     for time in T_EQ36:
         w_exp = np.interp(time, tv, wv)
         eq36[time] = abs(w_exp - np.interp(time, t, w)) / abs(w_exp) * 100
+    shifts = np.arange(-0.1, 0.1 + 1e-9, 1e-3)
+    shifted = [np.sqrt(np.mean((np.interp(tv[inside_v] - s, t, w, left=0.0)
+                                - wv[inside_v])**2)) for s in shifts]
+    best = int(np.argmin(shifted))
     w_max = float(np.max(np.abs(w)))
     return {
+        "RMSE_w_shifted": float(shifted[best]),
+        "shift": float(shifts[best]),
         "RMSE_w": float(rmse_w),
         "RMSE_dz": float(rmse_dz),
         "Eq36": eq36,

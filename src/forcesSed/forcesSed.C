@@ -18,6 +18,8 @@ License
 #include "fvcGrad.H"
 #include "IOdictionary.H"
 #include "processorPolyPatch.H"
+#include "UIPstream.H"
+#include "UOPstream.H"
 #include "sedimentChecks.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -661,7 +663,9 @@ bool Foam::functionObjects::forcesSed::write()
         writeRow(momentFilePtr_(), moment_);
     }
 
-    if (writeSurfaceStress_ && writeToFile() && time_.writeTime())
+    // Collective (every processor sends its faces); writeToFile() is false
+    // on the other processors
+    if (writeSurfaceStress_ && time_.writeTime())
     {
         writeSurfaceStress();
     }
@@ -683,8 +687,10 @@ void Foam::functionObjects::forcesSed::writeSurfaceStress()
 
     tmp<volTensorField> tgradUa(fvc::grad(Ua));
 
-    // Rows of this processor: x y z nx ny nz pS sigmaN tauT p
-    DynamicList<scalarList> rows;
+    // Rows of this processor, flattened (a list of lists of lists does not
+    // stream between processors): x y z nx ny nz pS sigmaN tauT p
+    constexpr label nColumns = 10;
+    DynamicList<scalar> rows;
     for (const label patchi : patchIDs_)
     {
         const fvPatch& patch = mesh_.boundary()[patchi];
@@ -701,26 +707,73 @@ void Foam::functionObjects::forcesSed::writeSurfaceStress()
             const scalar tauNN = traction & n[facei];
             const point& c = patch.Cf()[facei];
 
-            rows.append
+            for
             (
-                scalarList
-                ({
+                const scalar value
+              : {
                     c.x(), c.y(), c.z(),
                     n[facei].x(), n[facei].y(), n[facei].z(),
                     pS.boundaryField()[patchi][facei],
                     pS.boundaryField()[patchi][facei] - tauNN,
                     mag(traction - tauNN*n[facei]),
                     p.boundaryField()[patchi][facei]
-                })
+                }
+            )
+            {
+                rows.append(value);
+            }
+        }
+    }
+
+    // All rows on the master, processor by processor (raw buffers: a
+    // processor without faces of the body sends an empty list)
+    scalarField allRows;
+    const auto commsType = Pstream::commsTypes::scheduled;
+    if (Pstream::master())
+    {
+        DynamicList<scalar> all(rows);
+        for (label proci = 1; proci < Pstream::nProcs(); ++proci)
+        {
+            label nValues = 0;
+            UIPstream::read
+            (
+                commsType, proci, reinterpret_cast<char*>(&nValues),
+                sizeof(label)
+            );
+            scalarField procRows(nValues);
+            if (nValues)
+            {
+                UIPstream::read
+                (
+                    commsType, proci,
+                    reinterpret_cast<char*>(procRows.data()),
+                    nValues*sizeof(scalar)
+                );
+            }
+            all.append(procRows);
+        }
+        allRows.transfer(all);
+    }
+    else
+    {
+        const label nValues = rows.size();
+        UOPstream::write
+        (
+            commsType, Pstream::masterNo(),
+            reinterpret_cast<const char*>(&nValues), sizeof(label)
+        );
+        if (nValues)
+        {
+            UOPstream::write
+            (
+                commsType, Pstream::masterNo(),
+                reinterpret_cast<const char*>(rows.cdata()),
+                nValues*sizeof(scalar)
             );
         }
     }
 
-    List<List<scalarList>> allRows(Pstream::nProcs());
-    allRows[Pstream::myProcNo()] = rows;
-    Pstream::gatherList(allRows);
-
-    if (Pstream::master())
+    if (Pstream::master() && writeToFile())
     {
         mkDir(baseTimeDir());
         OFstream os
@@ -730,16 +783,9 @@ void Foam::functionObjects::forcesSed::writeSurfaceStress()
         writeHeader(os, "Particle stress on the faces of " + name());
         os  << "# x y z nx ny nz pS sigmaN tauT p" << nl;
         os.precision(writePrecision_);
-        for (const List<scalarList>& procRows : allRows)
+        forAll(allRows, i)
         {
-            for (const scalarList& row : procRows)
-            {
-                forAll(row, i)
-                {
-                    os  << (i ? " " : "") << row[i];
-                }
-                os  << nl;
-            }
+            os  << allRows[i] << ((i + 1) % nColumns ? " " : "\n");
         }
     }
 }

@@ -34,7 +34,7 @@ import sys
 
 import numpy as np
 
-DATA_DIR = "/work/shared/data/tenCate2002"
+DATA_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data", "tenCate2002")
 Z0_EXP = 0.1275             # initial centre height in the experiment [m]
 T_MAX = 0.7                 # comparison window [s]
 T_EQ36 = (0.125, 0.27, 0.54)

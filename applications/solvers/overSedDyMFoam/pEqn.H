@@ -148,11 +148,36 @@
         Dp = alphaf*Dpa() + betaf*Dpb();
     }
 
+    // The adjustments below change the mixture flux; the same change goes to
+    // both phase fluxes (so that alphaf phi_a + betaf phi_b keeps it)
+    const surfaceScalarField phiHbyAUnadjusted(phiHbyA);
+
+    // Fluid only, closed domain: the boundary fluxes balance, as in
+    // pimpleFoam and overPimpleDyMFoam (with sediment, the boundary fluxes
+    // of phiHbyA carry the gravity of the grains and fixedFluxPressure
+    // balances them)
+    if (!sedimentPresent && p_rbgh.needReference())
+    {
+        fvc::makeRelative(phiHbyA, U);
+        adjustPhi(phiHbyA, U, p_rbgh);
+        fvc::makeAbsolute(phiHbyA, U);
+    }
+
     if (overset && adjustFringe)
     {
         fvc::makeRelative(phiHbyA, U);
         oversetAdjustPhi(phiHbyA, U);
         fvc::makeAbsolute(phiHbyA, U);
+    }
+
+    {
+        const surfaceScalarField dPhiHbyA(phiHbyA - phiHbyAUnadjusted);
+        phiHbyAb += dPhiHbyA;
+        if (sedimentPresent)
+        {
+            phiHbyA0a() += dPhiHbyA;
+            phiHbyA0b() += dPhiHbyA;
+        }
     }
 
     // fixedFluxPressure: the mixture flux equals the wall velocity flux

@@ -1,0 +1,225 @@
+"""Fixed cylinder in a dense granular layer (tutorial
+tutorialsDyM/2DCylinderUniformGranularFlow, paper Sec. 4.4, Table 3), on the
+M0 mesh (3685 cells), run through the tutorial's Allrun -static.
+
+Two short runs:
+
+- at rest (-u0 0, 0.2 s): the packing is the equilibrium profile of Eq. 9
+  (bin/equilibriumAlpha), so that the particle pressure is lithostatic,
+  p(y) = p_c + alpha (rho_s - rho_f) |g| (y_c - y), and its integral over
+  the cylinder is the granular "Archimedes" force alpha_c (rho_s - rho_f)
+  |g| A (alpha_c the packing at the centre, A the cross-section).  The wall
+  values of pS are those of the wall cells (zeroGradient alpha), whose
+  centres lie at r_P ~ 1.07 R: for a linear pressure the integral is then
+  the Archimedes force times r_P/R.  At the first step this must hold
+  within 1 % (alpha varies by 1.5 % across the cylinder, the polygon of
+  52 faces differs from the circle by 0.25 %).  After 0.2 s the packing
+  has crept (the regularised mu(I) of Dsmall has no yield stress) and the
+  force changed by a few per cent: within 8 %, and the frictional force of
+  that creep decays.  The drag is zero (< 1 % of the force), the grains
+  stay at rest (< 1 % of u0), and the fluid part is the fluid buoyancy
+  rho_f |g| A (within 6 %).
+- in the flow (u0 = 0.01 m/s, 0.6 s, slip for the grains on the
+  cylinder): the stress of Fig. 9 (sigmaN_theta.csv of bin/plotStatic).
+  Against the lithostatic pressure p_lith of the packing at the depth of
+  the centre (Table 3: 5.8 D of grains, p_lith/(rho_s g d) = 11.2):
+  * the normal stress on the lower half (0 < theta < 180 deg) is
+    compressive and, away from the stagnation region (60 < theta < 120,
+    the bottom), between 0.3 and 3 p_lith: the weight of the layer is
+    carried around the cylinder, and the flow changes it by an O(1) factor;
+  * the upstream stagnation region (|theta| < 30) carries more than twice
+    the downstream one (|theta| > 150): the cylinder holds the flow back;
+  * the peak lies in the front half, and is several times p_lith (between
+    2 and 15 p_lith; the paper's peaks are 66-78 rho_s g d, 6-7 p_lith);
+  * the drag F_x is positive and between 1 and 20 p_lith D (the drag of a
+    plastic material on a cylinder is a bearing-capacity factor, O(1-10)
+    for a friction coefficient 0.4, times p D);
+  * the vertical particle force exceeds the granular Archimedes force: the
+    flow lifts the cylinder (the asymmetric stress of Figs. 8-9, the
+    mechanism of Sec. 4.4).
+- freed (Allrun -free from the flow run, 0.25 s): since that lift exceeds
+  the weight of the body (density alpha_c rho_s, neutrally buoyant in the
+  packing at rest), the cylinder rises (by more than 0.05 d), and slowly
+  (|v| < u0/2 after the release transient of 0.05 s: a quasi-static
+  motion through the yielding packing, no elastic oscillation (+-0.03 to
+  0.1 m/s without the damping of dynamicMeshDict.free) nor runaway).
+None of these bounds are fitted to the results: each one fails if gravity,
+the contact pressure, the friction or the slip condition are broken
+(e.g. sigma_N ~ 0, or symmetric front/back, or no lift).
+"""
+
+import json
+import math
+import re
+
+import numpy as np
+import pytest
+
+from conftest import PROJECT, run
+from oversed.body import read_state
+from oversed.foam import latest_time, read_columns, read_internal
+
+TUTORIAL = PROJECT / "tutorialsDyM" / "2DCylinderUniformGranularFlow"
+RHO_S, RHO_F, G, D_GRAIN, U0 = 2500.0, 50.0, 9.81, 1.5e-3, 0.01
+D_CYL = 3.3 * D_GRAIN
+AREA = math.pi * D_CYL**2 / 4
+DEPTH = 1.5e-3
+SCALE = RHO_S * G * D_GRAIN
+XC, YC = 0.06375, 0.02979          # cylinder axis
+
+
+def allrun(case, *options):
+    run(f"./Allrun -static -mesh M0 -case '{case}' " + " ".join(options),
+        TUTORIAL, log=None, timeout=600)
+    return case
+
+
+@pytest.fixture(scope="module")
+def rest(tmp_path_factory):
+    return allrun(tmp_path_factory.mktemp("cylinder") / "rest",
+                  "-u0 0", "-endTime 0.2")
+
+
+@pytest.fixture(scope="module")
+def flow(tmp_path_factory):
+    return allrun(tmp_path_factory.mktemp("cylinder") / "flow",
+                  "-cylinderBC Slip", "-endTime 0.6")
+
+
+@pytest.fixture(scope="module")
+def free(flow, tmp_path_factory):
+    case = tmp_path_factory.mktemp("cylinder") / "free"
+    run(f"./Allrun -free -mesh M0 -cylinderBC Slip -from '{flow}' -case '{case}' "
+        "-endTime 0.25", TUTORIAL, timeout=600)
+    return case
+
+
+def force_rows(case):
+    """force.dat as {column: time series}, forces per unit length [N/m]."""
+    path = next(case.glob("postProcessing/forcesCylinder/0/force.dat"))
+    header = [line for line in path.read_text().splitlines()
+              if line.startswith("# Time")][0].split()[1:]
+    rows = read_columns(path)
+    return {k: rows[:, i] / DEPTH for i, k in enumerate(header)}
+
+
+def equilibrium(case):
+    return json.loads((case / "equilibrium.json").read_text())
+
+
+def lithostatic(case):
+    """Particle pressure of the packing at rest at the depth of the centre."""
+    return equilibrium(case)["p_at_cylinder_centre"]
+
+
+def sigma(case):
+    data = np.loadtxt(case / "sigmaN_theta.csv", delimiter=",", skiprows=1)
+    return data[:, 0], data[:, 1] * SCALE
+
+
+def wall_cell_radius(case):
+    """Mean distance from the cylinder axis of the centres of the cells on
+    the cylinder, weighted by n_y^2 as in the vertical force (the faces of
+    the O-grid have equal sizes)."""
+    mesh = case / "constant" / "polyMesh"
+    boundary = mesh.joinpath("boundary").read_text()
+    block = re.search(r"\bcylinder\s*\{([^}]*)\}", boundary).group(1)
+    start = int(re.search(r"startFace\s+(\d+)", block).group(1))
+    size = int(re.search(r"nFaces\s+(\d+)", block).group(1))
+    text = mesh.joinpath("owner").read_text()
+    body = text[text.index("(", text.index("}")) + 1:]
+    owner = np.array(body.split(None, start + size)[start:start + size], dtype=int)
+    centres = read_internal(case / latest_time(case) / "C")[owner]
+    r = np.hypot(centres[:, 0] - XC, centres[:, 1] - YC)
+    n = np.arctan2(centres[:, 1] - YC, centres[:, 0] - XC)
+    w = np.sin(n)**2
+    return float(np.sum(r * w) / np.sum(w))
+
+
+def test_rest_particle_force_is_granular_buoyancy(rest):
+    f = force_rows(rest)
+    alpha_c = equilibrium(rest)["alpha_at_cylinder_centre"]
+    archimedes = alpha_c * (RHO_S - RHO_F) * G * AREA
+    # face values of pS are those of the wall cells, at r_P > R
+    r_p = wall_cell_radius(rest)
+    expected = archimedes * r_p / (D_CYL / 2)
+    first, last = f["particlePressure_y"][0], f["particlePressure_y"][-1]
+    print(f"at rest: particle-pressure F_y = {first:.4f} N/m (first step), "
+          f"{last:.4f} N/m (0.2 s); alpha_c (rho_s - rho_f) g A = {archimedes:.4f} N/m, "
+          f"x r_P/R ({r_p / (D_CYL / 2):.4f}) = {expected:.4f} N/m; frictional "
+          f"{f['frictional_y'][0]:.4f} -> {f['frictional_y'][-1]:.4f} N/m")
+    assert abs(first / expected - 1) < 0.01
+    assert abs(last / expected - 1) < 0.08
+    assert abs(f["frictional_y"][-1]) < abs(f["frictional_y"][0])
+    fx = f["total_x"][-1]
+    print(f"at rest: F_x = {fx:.2e} N/m")
+    assert abs(fx) < 0.01 * archimedes
+
+
+def test_rest_fluid_force_is_buoyancy(rest):
+    f = force_rows(rest)
+    fluid = f["fluidPressure_y"][-1] + f["viscous_y"][-1] + f["buoyancy_y"][-1]
+    expected = RHO_F * G * AREA
+    print(f"at rest: fluid F_y = {fluid:.5f} N/m, rho_f g A = {expected:.5f} N/m")
+    assert abs(fluid / expected - 1) < 0.06
+
+
+def test_rest_grains_stay_at_rest(rest):
+    ua = read_internal(rest / latest_time(rest) / "U.a")
+    umax = np.abs(ua).max()
+    print(f"at rest: max |U.a| = {umax:.2e} m/s after 0.2 s")
+    assert umax < 0.01 * U0
+
+
+def test_lower_half_carries_the_lithostatic_load(flow):
+    theta, sig = sigma(flow)
+    p = lithostatic(flow)
+    lower = (theta > 0) & (theta < 180)
+    bottom = (theta > 60) & (theta < 120)
+    ratio = sig[bottom].mean() / p
+    print(f"p_lith = {p:.1f} Pa = {p / SCALE:.2f} rho_s g d; lower half "
+          f"min sigma_N = {sig[lower].min():.1f} Pa; bottom mean / p_lith = {ratio:.2f}")
+    assert sig[lower].min() > 0
+    assert 0.3 < ratio < 3
+
+
+def test_upstream_stagnation_above_downstream(flow):
+    theta, sig = sigma(flow)
+    front = sig[np.abs(theta) < 30].mean()
+    back = sig[np.abs(theta) > 150].mean()
+    print(f"sigma_N/(rho_s g d): front {front / SCALE:.1f}, back {back / SCALE:.1f}")
+    assert front > 2 * back
+
+
+def test_peak_in_front_and_several_times_lithostatic(flow):
+    theta, sig = sigma(flow)
+    p = lithostatic(flow)
+    k = int(np.argmax(sig))
+    print(f"peak sigma_N/(rho_s g d) = {sig[k] / SCALE:.1f} at theta = {theta[k]:.1f} deg "
+          f"({sig[k] / p:.1f} p_lith)")
+    assert abs(theta[k]) < 90
+    assert 2 < sig[k] / p < 15
+
+
+def test_drag_and_lift(flow):
+    f = force_rows(flow)
+    p = lithostatic(flow)
+    fx = f["total_x"][-1]
+    fy = f["particlePressure_y"][-1] + f["frictional_y"][-1]
+    alpha_c = equilibrium(flow)["alpha_at_cylinder_centre"]
+    archimedes = alpha_c * (RHO_S - RHO_F) * G * AREA
+    print(f"drag F_x = {fx:.3f} N/m = {fx / (p * D_CYL):.2f} p_lith D; particle "
+          f"F_y = {fy:.3f} N/m against the granular Archimedes force {archimedes:.3f} N/m")
+    assert 1 < fx / (p * D_CYL) < 20
+    assert fy > archimedes
+
+
+def test_freed_cylinder_rises_slowly(free):
+    s = read_state(free)
+    rise = (s["y"][-1] - s["y"][0]) / D_GRAIN
+    late = s["t"] - s["t"][0] > 0.05
+    vmax = np.abs(s["v"][late]).max()
+    print(f"freed: rise {rise:+.3f} d in {s['t'][-1] - s['t'][0]:.3f} s, max |v| after "
+          f"0.05 s = {vmax:.2e} m/s")
+    assert rise > 0.05
+    assert vmax < 0.5 * U0

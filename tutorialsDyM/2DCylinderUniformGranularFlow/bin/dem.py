@@ -1,0 +1,86 @@
+"""Readers of the YADE reference of validation/yade (results/<case>/), grouped
+by domain size: <case> = L<L>_W<W>_s<seed>[_<tag>], group = L<L>_W<W>[_<tag>].
+
+Conventions (validation/yade/README.md): theta = 0 at the upstream stagnation
+point, positive towards the bottom, -90 on top, +-180 downstream; z vertical
+from the top of the base (z = 0) to the top of the bed (z = H); forces per
+unit span, gravity not included; dz_cyl_d the cylinder displacement in
+grain diameters.
+"""
+
+import csv
+import pathlib
+import re
+
+import numpy as np
+
+RESULTS = pathlib.Path(__file__).resolve().parents[3] / "validation" / "yade" / "results"
+CASE_RE = re.compile(r"^(L[0-9.]+_W[0-9.]+)_s(\d+)(_.*)?$")
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    names = rows[0]
+    data = np.array([[float(v) for v in r] for r in rows[1:] if r], dtype=float)
+    if data.size == 0:
+        data = np.zeros((0, len(names)))
+    return {n: data[:, i] for i, n in enumerate(names)}
+
+
+def groups(results=RESULTS, need="stress_theta.csv"):
+    """{group: [case directories having the file need]}, sorted by L."""
+    out = {}
+    if not pathlib.Path(results).is_dir():
+        return out
+    for d in sorted(pathlib.Path(results).iterdir()):
+        m = CASE_RE.match(d.name)
+        if m and (d / need).is_file():
+            out.setdefault(m.group(1) + (m.group(3) or ""), []).append(d)
+
+    def length(g):
+        return float(re.match(r"L([0-9.]+)", g).group(1))
+    return dict(sorted(out.items(), key=lambda kv: length(kv[0])))
+
+
+def stress_theta(cases):
+    """theta [deg], mean sigma_N/(rho_s g d) over the cases, per-case array."""
+    series = [read_csv(c / "stress_theta.csv") for c in cases]
+    theta = series[0]["theta_deg"]
+    sig = np.array([s["sigmaN_over_rhogd"] for s in series])
+    return theta, sig.mean(axis=0), sig
+
+
+def heights(cases):
+    """[(case name, t [s], dz/d)] of the freed phase (cases with the file)."""
+    out = []
+    for c in cases:
+        f = c / "cyl_height.csv"
+        if f.is_file():
+            h = read_csv(f)
+            if len(h["t_s"]):
+                out.append((c.name, h["t_s"], h["dz_cyl_d"]))
+    return out
+
+
+def mean_height(series, dt=0.01):
+    """Mean dz/d over the series on a common time grid (to the shortest)."""
+    if not series:
+        return None, None
+    tmax = min(t[-1] for _, t, _ in series)
+    grid = np.arange(0.0, tmax + 0.5 * dt, dt)
+    z = np.array([np.interp(grid, np.concatenate(([0.0], t)),
+                            np.concatenate(([0.0], dz))) for _, t, dz in series])
+    return grid, z.mean(axis=0)
+
+
+def fields(cases):
+    """Time-averaged Eq. 32-33 fields, averaged over the cases (same grid)."""
+    data = [read_csv(c / "fields_fixed.csv") for c in cases
+            if (c / "fields_fixed.csv").is_file()]
+    if not data:
+        return None
+    n = min(len(d["x_rel_d"]) for d in data)
+    out = {k: np.mean([d[k][:n] for d in data], axis=0) for k in data[0]}
+    out["n_seeds"] = len(data)
+    return out
