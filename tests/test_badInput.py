@@ -345,8 +345,9 @@ def test_overset_without_zoneID(overset, tmp_path):
 
 def test_overset_with_zoneID_passes_that_check(overset, tmp_path):
     """Control: with zoneID the same case gets past the check (and stops at
-    the next missing file, pointDisplacement, which it does not have)."""
+    the next missing file, pointDisplacement, removed here)."""
     case = copy(overset, tmp_path / "case")
+    (case / "0" / "pointDisplacement").unlink(missing_ok=True)
     fatal = check_refused(case, "overset without pointDisplacement",
                           ["0/pointDisplacement"])
     assert "file zoneID" not in fatal
