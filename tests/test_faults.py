@@ -11,7 +11,7 @@ catch, and checks that the solver stops cleanly:
 
 Faults (FOAM_SIGFPE=true, as conftest sets it):
 - diverging velocity: the settling column with deltaT 0.2 s (adjustTimeStep
-  off) blows up after four steps (U.a > maxVelocity, default 1e3 m/s);
+  off) blows up after five steps (U.a > maxVelocity, default 1e3 m/s);
 - cell volume <= 0: the M0 falling sphere pushed into the outer wall by an
   initial velocity of 5 m/s (fixed deltaT 1e-3 s); on a morphing mesh the
   cells invert long before the body could leave the domain;
@@ -115,6 +115,12 @@ def body_centre(case, time):
 
 # Diverging velocity ------------------------------------------------------
 
+# The column with deltaT 0.2 s blows up in the sixth step (at 1.2 s): the
+# last good time is 1 s
+COLUMN_LAST_GOOD = "1"
+COLUMN_RESTART_END = "1.15"
+
+
 def diverging_column(template, dest, endTime="4", writeInterval="0.6"):
     case = copy(template, dest)
     set_controls(case, deltaT="0.2", adjustTimeStep="no", endTime=endTime,
@@ -124,13 +130,13 @@ def diverging_column(template, dest, endTime="4", writeInterval="0.6"):
 
 @pytest.fixture(scope="module")
 def diverged(templates, tmp_path_factory):
-    """The diverging column and the same case stopped cleanly at 0.8 s, the
-    last good time, with every step written."""
+    """The diverging column and the same case stopped cleanly at the last
+    good time (COLUMN_LAST_GOOD), with every step written."""
     root = tmp_path_factory.mktemp("diverged")
     case = diverging_column(templates["column"], root / "case")
     result = run_to_fault(case)
     clean = diverging_column(templates["column"], root / "clean",
-                             endTime="0.8", writeInterval="0.2")
+                             endTime=COLUMN_LAST_GOOD, writeInterval="0.2")
     run("overSedDyMFoam", clean, log="log.overSedDyMFoam")
     return case, result, clean
 
@@ -142,7 +148,7 @@ def test_diverging_velocity(diverged):
         r"Field U\.[ab] above maxVelocity 1000 in cell \d+ at \([^)]*\): "
         r"\([^)]*\)",
         ["alpha.a", "U.a", "U.b"], NCELLS_COLUMN)
-    assert good == "0.8" and time_dirs(case) == ["0.6", "0.8"]
+    assert good == COLUMN_LAST_GOOD and time_dirs(case) == ["0.6", COLUMN_LAST_GOOD]
     # the state written before the fault is that of an uninterrupted run
     for name in ("alpha.a", "U.a", "U.b", "p_rbgh", "phi.a", "phi.b"):
         assert (case / "0.6" / name).read_bytes() == \
@@ -158,8 +164,8 @@ def test_diverging_velocity(diverged):
 def test_last_good_time_is_the_state_of_that_time(diverged):
     case, _, clean = diverged
     for name in ("alpha.a", "U.a", "U.b", "p_rbgh", "phi.a", "phi.b"):
-        assert (case / "0.8" / name).read_bytes() == \
-            (clean / "0.8" / name).read_bytes(), name
+        assert (case / COLUMN_LAST_GOOD / name).read_bytes() == \
+            (clean / COLUMN_LAST_GOOD / name).read_bytes(), name
 
 
 def test_restart_from_last_good_time(diverged, tmp_path):
@@ -167,21 +173,21 @@ def test_restart_from_last_good_time(diverged, tmp_path):
     time with a small time step."""
     case = copy(diverged[0], tmp_path / "restart")
     set_controls(case, startFrom="latestTime", adjustTimeStep="yes",
-                 maxDeltaT="1e-3", endTime="0.95",
+                 maxDeltaT="1e-3", endTime=COLUMN_RESTART_END,
                  writeControl="adjustableRunTime", writeInterval="0.05")
     run("overSedDyMFoam", case, log="log.restart")
-    assert time_dirs(case)[-1] == "0.95"
+    assert time_dirs(case)[-1] == COLUMN_RESTART_END
 
 
 def test_restart_from_clean_state(diverged, tmp_path):
     """Control of the test above: the same restart from the true state at
-    0.8 s runs to the end."""
+    last good time runs to the end."""
     case = copy(diverged[2], tmp_path / "restart")
     set_controls(case, startFrom="latestTime", adjustTimeStep="yes",
-                 maxDeltaT="1e-3", endTime="0.95",
+                 maxDeltaT="1e-3", endTime=COLUMN_RESTART_END,
                  writeControl="adjustableRunTime", writeInterval="0.05")
     run("overSedDyMFoam", case, log="log.restart")
-    assert time_dirs(case)[-1] == "0.95"
+    assert time_dirs(case)[-1] == COLUMN_RESTART_END
 
 
 # Mesh motion inverting cells -----------------------------------------------

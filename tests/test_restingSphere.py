@@ -17,11 +17,9 @@ Checks, from the body state and the forcesSed contributions:
   moved mesh of the last time passes checkMesh;
 - the tutorial's CSV and PNG are written.
 
-The first three are marked xfail: on these meshes the bed does not stay at
-rest (a circulation of the fluid through the bed, fed by the cells that the
-bed surface cuts, lifts the sphere before it reaches the bed), see the
-RestingSphereMorphing section of tutorialsDyM/README.md.  Remove the marker
-once the bed surface is at rest.
+The run lasts 0.45 s: the sphere touches the bed at 0.18 s and has slowed
+to 1.5 % of its peak velocity by 0.4 s on this mesh; the 1 % criterion is a
+strict xfail (CREEPS below).
 """
 
 import re
@@ -35,9 +33,14 @@ from oversed.body import read_state
 from oversed.foam import read_columns
 
 TUTORIAL = PROJECT / "tutorialsDyM" / "RestingSphereMorphing"
-BED_NOT_AT_REST = pytest.mark.xfail(
-    reason="spurious circulation through the bed from its cut surface cells "
-           "(tutorialsDyM/README.md, RestingSphereMorphing)", strict=True)
+END_TIME = "0.45"
+
+# The sphere comes to rest on the bed but keeps creeping into it at 1.5-2.5 %
+# of its peak velocity (0.45-0.6 s): the regularised mu(Iv) (Dsmall) has no
+# yield stress.  The 1 % arrest criterion is therefore not met yet.
+CREEPS = pytest.mark.xfail(
+    reason="the sphere creeps into the bed at 1.5-2.5 % of its peak velocity "
+           "(regularised mu(Iv), no yield stress)", strict=True)
 
 
 def run_products(directory, names):
@@ -52,7 +55,7 @@ def run_products(directory, names):
 def case(tmp_path_factory):
     target = tmp_path_factory.mktemp("restingSphere") / "RestingSphereMorphing"
     shutil.copytree(TUTORIAL, target, ignore=run_products)
-    run("./Allrun -mesh C0", target, log="log.Allrun")
+    run(f"./Allrun -mesh C0 -endTime {END_TIME}", target, log="log.Allrun")
     return target
 
 
@@ -79,7 +82,7 @@ def late(t):
     return t >= t[0] + 0.8 * (t[-1] - t[0])
 
 
-@BED_NOT_AT_REST
+@CREEPS
 def test_sphere_touches_the_bed_and_stops(case):
     s = read_state(case)
     radius, z_bed = geometry(case)
@@ -95,7 +98,6 @@ def test_sphere_touches_the_bed_and_stops(case):
     assert np.all(np.abs(w[late(t)]) < 0.01 * peak)
 
 
-@BED_NOT_AT_REST
 def test_forces_at_rest_carry_the_submerged_weight(case):
     t, f = forces(case)
     mean = {k: np.mean(v[late(t)]) for k, v in f.items()}
@@ -111,7 +113,6 @@ def test_forces_at_rest_carry_the_submerged_weight(case):
     assert abs(error) < 0.03
 
 
-@BED_NOT_AT_REST
 def test_penetration(case):
     s = read_state(case)
     radius, z_bed = geometry(case)

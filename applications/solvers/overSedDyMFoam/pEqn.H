@@ -246,17 +246,24 @@
         #include "setWallFluxes.H"
         phi = alphaf*phia + betaf*phib;
 
-        // The mixture part of the cell velocities follows the conservative
-        // mixture flux (the face-momentum treatment of dense beds).  Drag
-        // does not damp the mixture mode, and in a packed bed where gravity
-        // and the particle-pressure gradient almost cancel, a checkerboard
-        // otherwise grows in the cell velocities.
-        const volVectorField dUmix
-        (
-            reconstructFlux(phi) - (alpha*Ua + beta*Ub)
-        );
-        Ua += dUmix;
-        Ub += dUmix;
+        // In the packed bed (where the contact pressure acts) the mixture
+        // part of the cell velocities follows the conservative mixture flux
+        // (the face-momentum treatment of dense beds).  Drag does not damp
+        // the mixture mode, and where gravity and the particle-pressure
+        // gradient almost cancel, a checkerboard otherwise grows in the cell
+        // velocities.  Not elsewhere: the flux reconstruction is not exact on
+        // skewed cells, and around a moving body in a dilute suspension it
+        // changed the body's velocity by 8 %.
+        if (contactPressure->active())
+        {
+            const volScalarField packed(pos(pffPrime));
+            const volVectorField dUmix
+            (
+                packed*(reconstructFlux(phi) - (alpha*Ua + beta*Ub))
+            );
+            Ua += dUmix;
+            Ub += dUmix;
+        }
 
         if (overset)
         {
