@@ -56,37 +56,12 @@ namespace Foam
 namespace
 {
 
-// The motion state of a restart (uniform/sixDoFRigidBodyMotionState), or
-// the coefficients themselves at the start
-Foam::dictionary initialState
+// The motion state of the current time, <time>/uniform/sixDoFRigidBodyMotionState
+Foam::IOobject motionStateIO
 (
     const Foam::polyMesh& mesh,
-    const Foam::dictionary& coeffs
+    const Foam::IOobject::readOption readOpt
 )
-{
-    using namespace Foam;
-
-    IOobject io
-    (
-        "sixDoFRigidBodyMotionState",
-        mesh.time().timeName(),
-        "uniform",
-        mesh,
-        IOobject::READ_IF_PRESENT,
-        IOobject::NO_WRITE,
-        false
-    );
-
-    if (io.typeHeaderOk<IOdictionary>(true))
-    {
-        return IOdictionary(io);
-    }
-
-    return coeffs;
-}
-
-
-bool restartStateFound(const Foam::polyMesh& mesh)
 {
     return Foam::IOobject
     (
@@ -94,10 +69,36 @@ bool restartStateFound(const Foam::polyMesh& mesh)
         mesh.time().timeName(),
         "uniform",
         mesh,
-        Foam::IOobject::READ_IF_PRESENT,
+        readOpt,
         Foam::IOobject::NO_WRITE,
         false
-    ).typeHeaderOk<Foam::IOdictionary>(true);
+    );
+}
+
+
+bool restartStateFound(const Foam::polyMesh& mesh)
+{
+    return motionStateIO(mesh, Foam::IOobject::READ_IF_PRESENT)
+        .typeHeaderOk<Foam::IOdictionary>(true);
+}
+
+
+// The motion state of a restart, or the coefficients themselves at the start
+Foam::dictionary initialState
+(
+    const Foam::polyMesh& mesh,
+    const Foam::dictionary& coeffs
+)
+{
+    if (restartStateFound(mesh))
+    {
+        return Foam::IOdictionary
+        (
+            motionStateIO(mesh, Foam::IOobject::READ_IF_PRESENT)
+        );
+    }
+
+    return coeffs;
 }
 
 
@@ -645,19 +646,7 @@ bool Foam::sixDoFRigidBodyMotionSedSolver::writeObject
     const bool valid
 ) const
 {
-    IOdictionary state
-    (
-        IOobject
-        (
-            "sixDoFRigidBodyMotionState",
-            mesh().time().timeName(),
-            "uniform",
-            mesh(),
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        )
-    );
+    IOdictionary state(motionStateIO(mesh(), IOobject::NO_READ));
 
     if (restoredStepStart_)
     {

@@ -148,29 +148,31 @@
         Dp = alphaf*Dpa() + betaf*Dpb();
     }
 
-    // The adjustments below change the mixture flux; the same change goes to
-    // both phase fluxes (so that alphaf phi_a + betaf phi_b keeps it)
-    const surfaceScalarField phiHbyAUnadjusted(phiHbyA);
-
-    // Fluid only, closed domain: the boundary fluxes balance, as in
-    // pimpleFoam and overPimpleDyMFoam (with sediment, the boundary fluxes
-    // of phiHbyA carry the gravity of the grains and fixedFluxPressure
-    // balances them)
-    if (!sedimentPresent && p_rbgh.needReference())
+    // Adjustments of the mixture flux, relative to the mesh motion:
+    // - fluid only, closed domain: the boundary fluxes balance, as in
+    //   pimpleFoam and overPimpleDyMFoam (with sediment, the boundary fluxes
+    //   of phiHbyA carry the gravity of the grains and fixedFluxPressure
+    //   balances them);
+    // - overset: the fringe fluxes of each zone balance (oversetAdjustPhi).
+    // The same change goes to both phase fluxes (so that
+    // alphaf phi_a + betaf phi_b keeps it).
+    const bool balanceBoundary = !sedimentPresent && p_rbgh.needReference();
+    const bool balanceFringe = overset && adjustFringe;
+    if (balanceBoundary || balanceFringe)
     {
+        const surfaceScalarField phiHbyAUnadjusted(phiHbyA);
+
         fvc::makeRelative(phiHbyA, U);
-        adjustPhi(phiHbyA, U, p_rbgh);
+        if (balanceBoundary)
+        {
+            adjustPhi(phiHbyA, U, p_rbgh);
+        }
+        if (balanceFringe)
+        {
+            oversetAdjustPhi(phiHbyA, U);
+        }
         fvc::makeAbsolute(phiHbyA, U);
-    }
 
-    if (overset && adjustFringe)
-    {
-        fvc::makeRelative(phiHbyA, U);
-        oversetAdjustPhi(phiHbyA, U);
-        fvc::makeAbsolute(phiHbyA, U);
-    }
-
-    {
         const surfaceScalarField dPhiHbyA(phiHbyA - phiHbyAUnadjusted);
         phiHbyAb += dPhiHbyA;
         if (sedimentPresent)
