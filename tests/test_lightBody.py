@@ -13,13 +13,12 @@ falling-sphere case (M0 mesh), 0-0.086 s (about one diameter of travel):
 Validation/stability/matrix gives the whole matrix (MATRIX_*.md).
 """
 
-import numpy as np
 import pytest
 
 from conftest import run
 from smallCases import build_sphere, copy, set_controls
 
-from oversed.body import read_state
+from oversed.body import acceleration_sign_changes, read_state
 
 RHO_FLUID = 970.0
 END = "0.086"
@@ -51,13 +50,6 @@ def rise(template, root, coupling, max_co):
                timeout=300)
     state = read_state(case)
     return proc.returncode, state["t"], state["w"]
-
-
-def acceleration_sign_changes(t, w):
-    accel = np.diff(w) / np.diff(t)
-    accel = accel[t[1:] > 0.02]
-    accel = accel[np.abs(accel) > 0.02 * np.max(np.abs(accel))]
-    return int(np.count_nonzero(np.diff(np.sign(accel))))
 
 
 def test_explicit_coupling_oscillates(template, tmp_path):

@@ -29,3 +29,17 @@ def read_state(case):
     _, last = np.unique(rows[::-1, 0], return_index=True)
     rows = rows[::-1][last]
     return {name: rows[:, i] for i, name in enumerate(COLUMNS)}
+
+
+def acceleration_sign_changes(t, w, after=0.02, significant=0.02):
+    """Sign changes of the body's acceleration dw/dt after the time `after`,
+    counting only accelerations above `significant` times the largest one
+    (not the round-off of a body at its terminal velocity): an added-mass
+    oscillation shows as many; a body settling or rising at Re = O(1)
+    approaches its terminal velocity with at most a couple."""
+    accel = np.diff(w) / np.diff(t)
+    accel = accel[t[1:] > after]
+    if not accel.size:
+        return 0
+    accel = accel[np.abs(accel) > significant * np.max(np.abs(accel))]
+    return int(np.count_nonzero(np.diff(np.sign(accel))))
