@@ -81,17 +81,17 @@ fvVectorMatrix& UbEqn = tUbEqn.ref();
 // phase is explicit.
 if (pimple.momentumPredictor())
 {
-    const surfaceScalarField snGradpMagSf(fvc::snGrad(p_rbgh)*mesh.magSf());
-
     if (sedimentPresent)
     {
+        const volVectorField gradp(cellMask*fvc::grad(p_rbgh));
+
         guard.solved
         (
             solve
             (
                 tUaEqn.ref()
              ==
-                cellForce(sedimentForceFlux() - snGradpMagSf/rhoa, Ua)
+                cellForce(sedimentForceFlux(), Ua) - gradp/rhoa
               + beta*K/rhoa*Ub
             )
         );
@@ -101,7 +101,7 @@ if (pimple.momentumPredictor())
             (
                 UbEqn
              ==
-                cellForce(-snGradpMagSf/rhob, Ub)
+              - gradp/rhob
               + alpha*K/rhob*Ua
             )
         );

@@ -429,6 +429,10 @@ fluxReconstructor reconstructFlux(mesh);
 // Face forces per unit mass of the sediment: buoyancy-reduced gravity
 // (Eq. 3 with the hydrostatic part of p removed) and the particle-pressure
 // gradient per unit alpha.  The pressure gradient is added by the callers.
+// Where the sediment velocity is fixed (walls) the wall takes these forces:
+// zero there, so that they do not enter the wall flux of phiHbyA and make
+// fixedFluxPressure put a spurious pore-pressure gradient at a wall under
+// a bed at rest.
 const auto sedimentForceFlux = [&]()
 {
     tmp<surfaceScalarField> tflux((1 - rhob/rhoa)*(g & mesh.Sf()));
@@ -438,13 +442,24 @@ const auto sedimentForceFlux = [&]()
             fvc::snGrad(pS)*mesh.magSf()
            /(rhoa*max(fvc::interpolate(alpha), alphaSmall));
     }
+    forAll(Ua.boundaryField(), patchi)
+    {
+        if (Ua.boundaryField()[patchi].fixesValue())
+        {
+            tflux.ref().boundaryFieldRef()[patchi] = Zero;
+        }
+    }
     return tflux;
 };
 
-// Cell values of face forces per unit mass, as interFoam does, so that
-// forces balanced on the faces stay balanced in the cells.  Where a phase
-// velocity is fixed (walls) the wall takes the force: its faces do not
-// contribute.
+// Cell values of face forces per unit mass (gravity, particle pressure), as
+// interFoam does, so that forces balanced on the faces stay balanced in the
+// cells.  Where a phase velocity is fixed (walls) the wall takes the force:
+// its faces do not contribute.  The pore-pressure gradient is the cell
+// (Gauss) gradient, as in pimpleFoam: the least-squares reconstruction of
+// snGrad(p) from the faces is biased on non-orthogonal cells with a limited
+// correction (the overset cube O-grid: a suspension with alpha -> 0 fell 6 %
+// faster there than the pure fluid of the fluid-only path).
 const auto cellForce =
     [&](const surfaceScalarField& forceFlux, const volVectorField& Uk)
     {

@@ -217,8 +217,9 @@
 
     #include "continuityErrsSed.H"
 
-    // Explicit relaxation for the next outer iteration; the fluxes and
-    // velocities below use the unrelaxed, conservative pressure gradient
+    // Explicit relaxation for the next outer iteration; the fluxes below use
+    // the unrelaxed, conservative pressure gradient, the cell velocities the
+    // gradient of the relaxed pressure (as pimpleFoam)
     p_rbgh.relax();
 
     // Phase fluxes and velocities
@@ -228,17 +229,15 @@
         phib = phiHbyA0b() - Dpb()*snGradpMagSf;
 
         // Cell velocities: the face forces per unit rAU reconstructed to
-        // the cells (see cellForce in createFields.H)
+        // the cells and the cell pressure gradient (see cellForce in
+        // createFields.H)
+        const volVectorField gradp(fvc::grad(p_rbgh));
         const volVectorField Uastar
         (
             HbyAa()
-          + rAUa()
-           *cellForce(phiForcea()/rAUaf() - snGradpMagSf/rhoa, Ua)
+          + rAUa()*(cellForce(phiForcea()/rAUaf(), Ua) - gradp/rhoa)
         );
-        const volVectorField Ubstar
-        (
-            HbyAb + rAUb*cellForce(-snGradpMagSf/rhob, Ub)
-        );
+        const volVectorField Ubstar(HbyAb - rAUb*gradp/rhob);
 
         const volScalarField rDenom(1/(1 - couplea()*coupleb()));
 
