@@ -9,13 +9,17 @@ morphing mesh (M1, 3840 cells) of tutorialsDyM/FallingSphereMorphing:
   reduced gravity since pimpleFoam has no hydrostatic pressure): the
   trajectories agree within 1 % over 0-0.7 s;
 - the sphere in the 5 % suspension (FallingSphereSuspensionMorphing) falls
-  slower, by the ratio that the effective viscosity of Eq. 7 implies.
+  slower, by the ratio that the effective viscosity of Eq. 7 implies, and
+  like the same sphere in a pure fluid of that viscosity (the suspended
+  grains are neutrally buoyant: the suspension must act as that fluid).
 
-The terminal velocity on this 6.66 D spherical domain is 8-11 % below the
-tank's measured u_max (stock pimpleFoam on the same meshes gives the same):
-the spherical wall confines the sphere more than the experiment's tank.
-Here it is checked against the stock solver (1 %) and against u_max with
-that confinement allowance (12 %)."""
+The terminal velocity on the paper's 6.66 D spherical domain is 11-13 %
+below the tank's measured u_max (stock pimpleFoam on the same meshes gives
+the same): the spherical wall confines the sphere more than the
+experiment's tank.  There it is checked against the stock solver (1 %) and
+against u_max with that confinement allowance (12 %); on a domain twice as
+large (13.3 D, M0 mesh with the same cells near the body) it is checked
+against u_max within 6 %."""
 
 import math
 import re
@@ -40,11 +44,18 @@ def run_products(directory, names):
             or n.startswith(("log.", "processor", "fallingSphere."))]
 
 
-def tutorial(name, tmp_path_factory, mesh="M1"):
+def tutorial(name, tmp_path_factory, mesh="M1", options="", edit=None):
     case = tmp_path_factory.mktemp(name) / name
     shutil.copytree(TUTORIALS / name, case, ignore=run_products)
-    run(f"./Allrun -mesh {mesh}", case, log="log.Allrun")
+    if edit:
+        edit(case)
+    run(f"./Allrun -mesh {mesh} {options}", case, log="log.Allrun")
     return case
+
+
+def effective_viscosity_ratio(alpha=0.05, alpha_max=0.625):
+    """nu_eff/nu_f of Eq. 7 (BoyerEtAl, the suspension tutorial's model)."""
+    return 1 + 2.5 * alpha / (1 - alpha / alpha_max)
 
 
 @pytest.fixture(scope="module")
@@ -55,6 +66,25 @@ def pure(tmp_path_factory):
 @pytest.fixture(scope="module")
 def suspension(tmp_path_factory):
     return tutorial("FallingSphereSuspensionMorphing", tmp_path_factory)
+
+
+@pytest.fixture(scope="module")
+def viscous(tmp_path_factory):
+    """The pure-fluid case with the fluid viscosity of the suspension."""
+    def thicken(case):
+        path = case / "constant/transportProperties"
+        text = path.read_text()
+        assert "nu      3.845e-4;" in text
+        path.write_text(text.replace(
+            "nu      3.845e-4;",
+            f"nu      {NU_F * effective_viscosity_ratio():.6g};"))
+    return tutorial("FallingSphereMorphing", tmp_path_factory, edit=thicken)
+
+
+@pytest.fixture(scope="module")
+def wide(tmp_path_factory):
+    return tutorial("FallingSphereMorphing", tmp_path_factory, mesh="M0",
+                    options="-domain 13.3")
 
 
 def body_from_log(case):
@@ -177,8 +207,7 @@ def test_suspension_falls_slower_by_effective_viscosity(pure, suspension):
     both spheres are still about 3 % below their terminal velocity and
     approach the outer wall alike; the ratio is compared at that time with a
     5 % tolerance (it is 1.0 without Eq. 7, 0.80 with it applied twice)."""
-    alpha = 0.05
-    visc_ratio = 1 + 2.5 * alpha / (1 - alpha / 0.625)
+    visc_ratio = effective_viscosity_ratio()
     s_pure, s_susp = read_state(pure), read_state(suspension)
     w_pure = np.interp(0.7, s_pure["t"], s_pure["w"])
     w_susp = np.interp(0.7, s_susp["t"], s_susp["w"])
@@ -200,3 +229,40 @@ def test_suspension_falls_slower_by_effective_viscosity(pure, suspension):
           f"{ratio:.4f}; Stokes {1 / visc_ratio:.4f}, Schiller-Naumann at Re "
           f"{re:.2f}: {expected:.4f}")
     assert abs(ratio / expected - 1) < 0.05
+
+
+def test_suspension_falls_like_the_fluid_of_its_viscosity(suspension, viscous):
+    """Neutrally buoyant grains at alpha = 0.05 with Eq. 7 and no friction
+    or particle pressure: the mixture is a fluid of viscosity nu_eff, so the
+    sphere must fall as in that pure fluid, on the same mesh and time-step
+    control (measured: 0.8 % of max |w| in the acceleration phase, where the
+    grains lag the fluid slightly, 0.03 % at 0.7 s).  The tolerance, 1.5 %,
+    is a seventh of the effect of Eq. 7 itself (10.6 %); the velocity
+    correction of the whole mixture that once made this suspension fall 8 %
+    too fast would fail it."""
+    s_susp, s_visc = read_state(suspension), read_state(viscous)
+    grid = np.linspace(0.05, 0.7, 100)
+    w_susp = np.interp(grid, s_susp["t"], s_susp["w"])
+    w_visc = np.interp(grid, s_visc["t"], s_visc["w"])
+    difference = np.max(np.abs(w_susp - w_visc)) / np.max(np.abs(w_visc))
+    print(f"nu_eff/nu_f {effective_viscosity_ratio():.4f}: w(0.7 s) suspension "
+          f"{w_susp[-1]:.5f}, pure fluid of nu_eff {w_visc[-1]:.5f} m/s; max "
+          f"difference {difference * 100:.2f} % of max |w|")
+    assert difference < 0.015
+
+
+def test_terminal_velocity_on_a_wider_domain(wide):
+    """Twice the paper's domain diameter (13.3 D): the outer wall no longer
+    holds the sphere back, and its largest velocity over 0-0.7 s is within
+    6 % of the experiment's u_max (measured +0.4 %; on the 6.66 D domain
+    -12.8 % on this mesh).  The RMSE bound of the paper's coarsest mesh
+    still holds."""
+    s = read_state(wide)
+    err = tencate.errors(s["t"], s["w"], s["z"] - s["z"][0])
+    log = (wide / "log.Allrun").read_text()
+    cells = re.search(r"= (\d+) cells", log).group(1)
+    print(f"M0 on 13.3 D ({cells} cells): RMSE_w {err['RMSE_w']:.5f} m/s, max|w| "
+          f"{err['w_max']:.5f} m/s ({err['w_max_error_percent']:+.1f} % of u_max)")
+    assert "domain 13.3 D" in log
+    assert abs(err["w_max_error_percent"]) < 6
+    assert err["RMSE_w"] <= 0.0028

@@ -29,13 +29,18 @@ def read_csv(path):
 
 
 def groups(results=RESULTS, need="stress_theta.csv"):
-    """{group: [case directories having the file need]}, sorted by L."""
+    """{group: [case directories having the file need]}, sorted by L.  Only
+    cases whose phase that writes need has finished count (cyl_height.csv:
+    the freed phase, the other files: the fixed phase); a running or
+    interrupted phase writes partial averages."""
     out = {}
     if not pathlib.Path(results).is_dir():
         return out
+    phase = "freed" if need == "cyl_height.csv" else "fixed"
     for d in sorted(pathlib.Path(results).iterdir()):
         m = CASE_RE.match(d.name)
-        if m and (d / need).is_file():
+        if (m and (d / need).is_file()
+                and (d / f"phase_{phase}_done.json").is_file()):
             out.setdefault(m.group(1) + (m.group(3) or ""), []).append(d)
 
     def length(g):
