@@ -48,6 +48,9 @@ for dd in sorted(glob.glob(os.path.join(RES, '*', ''))):
     m = re.match(r'L([\d.]+)_W([\d.]+)_s(\d+)(_.*)?$', name)
     if not m:
         continue
+    if not os.path.exists(os.path.join(dd, 'phase_fixed_done.json')):
+        print('skipped %s: its fixed phase has not finished (partial averages)' % name)
+        continue
     group = 'L%s_W%s%s' % (m.group(1), m.group(2), m.group(4) or '')
     c = dict(name=name, group=group, L=float(m.group(1)), W=float(m.group(2)), seed=int(m.group(3)), dir=dd)
     c['stress'] = read_csv(os.path.join(dd, 'stress_theta.csv'))
