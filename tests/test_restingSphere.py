@@ -19,7 +19,7 @@ Checks, from the body state and the forcesSed contributions:
 
 The run lasts 0.45 s: the sphere touches the bed at 0.18 s and has slowed
 to 1.5 % of its peak velocity by 0.4 s on this mesh; the 1 % criterion is a
-strict xfail (CREEPS below).
+strict xfail (DRIFTS below).
 """
 
 import re
@@ -35,12 +35,14 @@ from oversed.foam import read_columns
 TUTORIAL = PROJECT / "tutorialsDyM" / "RestingSphereMorphing"
 END_TIME = "0.45"
 
-# The sphere comes to rest on the bed but keeps creeping into it at 1.5-2.5 %
-# of its peak velocity (0.45-0.6 s): the regularised mu(Iv) (Dsmall) has no
-# yield stress.  The 1 % arrest criterion is therefore not met yet.
-CREEPS = pytest.mark.xfail(
-    reason="the sphere creeps into the bed at 1.5-2.5 % of its peak velocity "
-           "(regularised mu(Iv), no yield stress)", strict=True)
+# The sphere comes to rest on the bed, but its velocity keeps fluctuating at
+# 1.5 % of its peak (C0; 1.1 % on C1) around a slow upward drift: it is
+# lighter than the bed's mixture and the regularised mu(Iv) (Dsmall) has no
+# yield stress.  The 1 % arrest criterion is therefore not met on this mesh.
+DRIFTS = pytest.mark.xfail(
+    reason="the resting sphere's velocity fluctuates at 1.5 % of its peak "
+           "around a slow upward drift (regularised mu(Iv), no yield stress)",
+    strict=True)
 
 
 def run_products(directory, names):
@@ -82,7 +84,7 @@ def late(t):
     return t >= t[0] + 0.8 * (t[-1] - t[0])
 
 
-@CREEPS
+@DRIFTS
 def test_sphere_touches_the_bed_and_stops(case):
     s = read_state(case)
     radius, z_bed = geometry(case)
