@@ -235,8 +235,7 @@ def test_suspension_falls_like_the_fluid_of_its_viscosity(suspension, viscous):
     """Neutrally buoyant grains at alpha = 0.05 with Eq. 7 and no friction
     or particle pressure: the mixture is a fluid of viscosity nu_eff, so the
     sphere must fall as in that pure fluid, on the same mesh and time-step
-    control (measured: 0.8 % of max |w| in the acceleration phase, where the
-    grains lag the fluid slightly, 0.03 % at 0.7 s).  The tolerance, 1.5 %,
+    control (measured: 0.7 % of max |w| at most).  The tolerance, 1.5 %,
     is a seventh of the effect of Eq. 7 itself (10.6 %); the velocity
     correction of the whole mixture that once made this suspension fall 8 %
     too fast would fail it."""
