@@ -91,7 +91,7 @@ if (pimple.momentumPredictor())
             (
                 tUaEqn.ref()
              ==
-                cellForce(sedimentForceFlux(), Ua) - gradp/rhoa
+                reconstructFlux(sedimentForceFlux()) - gradp/rhoa
               + beta*K/rhoa*Ub
             )
         );

@@ -432,7 +432,14 @@ fluxReconstructor reconstructFlux(mesh);
 // Where the sediment velocity is fixed (walls) the wall takes these forces:
 // zero there, so that they do not enter the wall flux of phiHbyA and make
 // fixedFluxPressure put a spurious pore-pressure gradient at a wall under
-// a bed at rest.
+// a bed at rest.  Their cell values are reconstructed from these faces
+// (reconstructFlux), as interFoam does, so that forces balanced on the faces
+// stay balanced in the cells.  The pore-pressure gradient of the cell
+// velocities is the cell (Gauss) gradient, as in pimpleFoam: the
+// reconstruction of snGrad(p) from the faces is biased on non-orthogonal
+// cells with a limited correction (the overset cube O-grid: a suspension
+// with alpha -> 0 fell 6 % faster there than the pure fluid of the
+// fluid-only path).
 const auto sedimentForceFlux = [&]()
 {
     tmp<surfaceScalarField> tflux((1 - rhob/rhoa)*(g & mesh.Sf()));
@@ -451,28 +458,6 @@ const auto sedimentForceFlux = [&]()
     }
     return tflux;
 };
-
-// Cell values of face forces per unit mass (gravity, particle pressure), as
-// interFoam does, so that forces balanced on the faces stay balanced in the
-// cells.  Where a phase velocity is fixed (walls) the wall takes the force:
-// its faces do not contribute.  The pore-pressure gradient is the cell
-// (Gauss) gradient, as in pimpleFoam: the least-squares reconstruction of
-// snGrad(p) from the faces is biased on non-orthogonal cells with a limited
-// correction (the overset cube O-grid: a suspension with alpha -> 0 fell 6 %
-// faster there than the pure fluid of the fluid-only path).
-const auto cellForce =
-    [&](const surfaceScalarField& forceFlux, const volVectorField& Uk)
-    {
-        surfaceScalarField wallFree(forceFlux);
-        forAll(wallFree.boundaryField(), patchi)
-        {
-            if (Uk.boundaryField()[patchi].fixesValue())
-            {
-                wallFree.boundaryFieldRef()[patchi] = Zero;
-            }
-        }
-        return reconstructFlux(wallFree);
-    };
 
 // Checks that stop a failing run cleanly (solutionGuard.H)
 solutionGuard guard(mesh, runTime.controlDict());

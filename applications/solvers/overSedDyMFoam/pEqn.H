@@ -228,14 +228,14 @@
         phia = phiHbyA0a() - Dpa()*snGradpMagSf;
         phib = phiHbyA0b() - Dpb()*snGradpMagSf;
 
-        // Cell velocities: the face forces per unit rAU reconstructed to
-        // the cells and the cell pressure gradient (see cellForce in
+        // Cell velocities: the sediment face forces reconstructed to the
+        // cells and the cell pressure gradient (see sedimentForceFlux in
         // createFields.H)
         const volVectorField gradp(fvc::grad(p_rbgh));
         const volVectorField Uastar
         (
             HbyAa()
-          + rAUa()*(cellForce(phiForcea()/rAUaf(), Ua) - gradp/rhoa)
+          + rAUa()*(reconstructFlux(phiForcea()/rAUaf()) - gradp/rhoa)
         );
         const volVectorField Ubstar(HbyAb - rAUb*gradp/rhob);
 
