@@ -57,7 +57,7 @@ import pytest
 
 from conftest import PROJECT, run
 from oversed.body import read_state
-from oversed.foam import latest_time, read_columns, read_internal
+from oversed.foam import latest_time, read_internal, read_labelled_columns
 
 TUTORIAL = PROJECT / "tutorialsDyM" / "2DCylinderUniformGranularFlow"
 RHO_S, RHO_F, G, D_GRAIN, U0 = 2500.0, 50.0, 9.81, 1.5e-3, 0.01
@@ -96,11 +96,9 @@ def free(flow, tmp_path_factory):
 
 def force_rows(case):
     """force.dat as {column: time series}, forces per unit length [N/m]."""
-    path = next(case.glob("postProcessing/forcesCylinder/0/force.dat"))
-    header = [line for line in path.read_text().splitlines()
-              if line.startswith("# Time")][0].split()[1:]
-    rows = read_columns(path)
-    return {k: rows[:, i] / DEPTH for i, k in enumerate(header)}
+    forces = read_labelled_columns(
+        next(case.glob("postProcessing/forcesCylinder/0/force.dat")))
+    return {name: series / DEPTH for name, series in forces.items()}
 
 
 def equilibrium(case):

@@ -31,17 +31,13 @@ import pytest
 from conftest import PROJECT, run
 from oversed import tencate
 from oversed.body import read_state
-from oversed.foam import read_columns, write_dict
+from oversed.closures import boyer_viscosity_ratio
+from oversed.foam import read_columns, run_products, write_dict
 
 TUTORIALS = PROJECT / "tutorialsDyM"
 RHO_F, RHO_OBJ, NU_F, G = 970.0, 1120.0, 3.845e-4, 9.81
 
 
-def run_products(directory, names):
-    """Time directories and other products of an earlier run in place."""
-    return [n for n in names
-            if re.fullmatch(r"[0-9.eE+-]+", n) or n == "postProcessing"
-            or n.startswith(("log.", "processor", "fallingSphere."))]
 
 
 def tutorial(name, tmp_path_factory, mesh="M1", options="", edit=None):
@@ -53,9 +49,6 @@ def tutorial(name, tmp_path_factory, mesh="M1", options="", edit=None):
     return case
 
 
-def effective_viscosity_ratio(alpha=0.05, alpha_max=0.625):
-    """nu_eff/nu_f of Eq. 7 (BoyerEtAl, the suspension tutorial's model)."""
-    return 1 + 2.5 * alpha / (1 - alpha / alpha_max)
 
 
 @pytest.fixture(scope="module")
@@ -77,7 +70,7 @@ def viscous(tmp_path_factory):
         assert "nu      3.845e-4;" in text
         path.write_text(text.replace(
             "nu      3.845e-4;",
-            f"nu      {NU_F * effective_viscosity_ratio():.6g};"))
+            f"nu      {NU_F * boyer_viscosity_ratio(0.05):.6g};"))
     return tutorial("FallingSphereMorphing", tmp_path_factory, edit=thicken)
 
 
@@ -207,7 +200,7 @@ def test_suspension_falls_slower_by_effective_viscosity(pure, suspension):
     both spheres are still about 3 % below their terminal velocity and
     approach the outer wall alike; the ratio is compared at that time with a
     5 % tolerance (it is 1.0 without Eq. 7, 0.80 with it applied twice)."""
-    visc_ratio = effective_viscosity_ratio()
+    visc_ratio = boyer_viscosity_ratio(0.05)
     s_pure, s_susp = read_state(pure), read_state(suspension)
     w_pure = np.interp(0.7, s_pure["t"], s_pure["w"])
     w_susp = np.interp(0.7, s_susp["t"], s_susp["w"])
@@ -244,7 +237,7 @@ def test_suspension_falls_like_the_fluid_of_its_viscosity(suspension, viscous):
     w_susp = np.interp(grid, s_susp["t"], s_susp["w"])
     w_visc = np.interp(grid, s_visc["t"], s_visc["w"])
     difference = np.max(np.abs(w_susp - w_visc)) / np.max(np.abs(w_visc))
-    print(f"nu_eff/nu_f {effective_viscosity_ratio():.4f}: w(0.7 s) suspension "
+    print(f"nu_eff/nu_f {boyer_viscosity_ratio(0.05):.4f}: w(0.7 s) suspension "
           f"{w_susp[-1]:.5f}, pure fluid of nu_eff {w_visc[-1]:.5f} m/s; max "
           f"difference {difference * 100:.2f} % of max |w|")
     assert difference < 0.015

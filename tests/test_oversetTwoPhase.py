@@ -19,7 +19,6 @@ with its limited non-orthogonal correction, that reconstruction is biased
 because the trajectories of the pure-fluid overset tutorial agree with
 overPimpleDyMFoam within 0.72 % (validation/stockReference)."""
 
-import re
 import shutil
 
 import numpy as np
@@ -27,23 +26,16 @@ import pytest
 
 from conftest import PROJECT, run
 from oversed.body import read_state
-from oversed.foam import read_columns
+from oversed.closures import boyer_viscosity_ratio
+from oversed.foam import read_labelled_columns, run_products
 
 TUTORIALS = PROJECT / "tutorialsDyM"
 NU_F = 3.845e-4
 END_TIME = 0.05
 
 
-def effective_viscosity_ratio(alpha=0.05, alpha_max=0.625):
-    """nu_eff/nu_f of Eq. 7 (BoyerEtAl)."""
-    return 1 + 2.5 * alpha / (1 - alpha / alpha_max)
 
 
-def run_products(directory, names):
-    return [n for n in names
-            if re.fullmatch(r"[0-9.eE+-]+", n) or n == "postProcessing"
-            or n.startswith(("log.", "processor", "fallingSphere."))
-            or n == "meshResolution"]
 
 
 def edit(path, old, new):
@@ -75,14 +67,14 @@ def overset_case(tmp_path_factory, name, alpha, viscosity_model, nu):
 def fluid(tmp_path_factory):
     """No sediment (the fluid-only path), fluid of viscosity nu_eff."""
     return overset_case(tmp_path_factory, "fluid", 0, "none",
-                        NU_F * effective_viscosity_ratio())
+                        NU_F * boyer_viscosity_ratio(0.05))
 
 
 @pytest.fixture(scope="module")
 def vanishing(tmp_path_factory):
     """alpha = 1e-6 (the two-phase path), same fluid, no Eq. 7."""
     return overset_case(tmp_path_factory, "vanishing", 1e-6, "none",
-                        NU_F * effective_viscosity_ratio())
+                        NU_F * boyer_viscosity_ratio(0.05))
 
 
 @pytest.fixture(scope="module")
@@ -93,11 +85,9 @@ def suspension(tmp_path_factory):
 
 
 def pressure_force(case):
-    path = next(case.glob("postProcessing/forces/*/force.dat"))
-    header = [line for line in path.read_text().splitlines()
-              if line.startswith("# Time")][0].split()[1:]
-    data = read_columns(path)
-    return data[:, 0], data[:, header.index("fluidPressure_z")]
+    forces = read_labelled_columns(
+        next(case.glob("postProcessing/forces/*/force.dat")))
+    return forces["Time"], forces["fluidPressure_z"]
 
 
 def test_fluid_only_path_taken(fluid, vanishing):

@@ -30,7 +30,7 @@ import pytest
 
 from conftest import PROJECT, run
 from oversed.body import read_state
-from oversed.foam import read_columns
+from oversed.foam import read_labelled_columns, run_products
 
 TUTORIAL = PROJECT / "tutorialsDyM" / "RestingSphereMorphing"
 END_TIME = "0.45"
@@ -45,12 +45,6 @@ DRIFTS = pytest.mark.xfail(
     strict=True)
 
 
-def run_products(directory, names):
-    """Time directories and other products of an earlier run in place."""
-    return [n for n in names
-            if re.fullmatch(r"[0-9.eE+-]+", n) or n == "postProcessing"
-            or n.startswith(("log.", "processor", "restingSphere."))
-            or n == "meshResolution"]
 
 
 @pytest.fixture(scope="module")
@@ -72,12 +66,10 @@ def geometry(case):
 
 def forces(case):
     """Time and the vertical total and contributions of force.dat."""
-    path = next(case.glob("postProcessing/forces/*/force.dat"))
-    header = [line for line in path.read_text().splitlines()
-              if line.startswith("# Time")][0].split()[1:]
-    data = read_columns(path)
-    return data[:, 0], {name[:-2]: data[:, i] for i, name in enumerate(header)
-                        if name.endswith("_z")}
+    forces = read_labelled_columns(
+        next(case.glob("postProcessing/forces/*/force.dat")))
+    return forces["Time"], {name[:-2]: series for name, series in forces.items()
+                            if name.endswith("_z")}
 
 
 def late(t):

@@ -53,6 +53,27 @@ def read_columns(path):
     return np.array(rows)
 
 
+def read_labelled_columns(path):
+    """A postProcessing .dat file with a '# Time ...' header line (forces,
+    forcesSed) as {column name: series}."""
+    header = next(line for line in pathlib.Path(path).read_text().splitlines()
+                  if line.startswith("# Time")).split()[1:]
+    rows = read_columns(path)
+    return {name: rows[:, i] for i, name in enumerate(header)}
+
+
+def run_products(directory, names):
+    """shutil.copytree ignore function for a tutorial: the time directories
+    and the other products of an earlier run in place (logs, processor*,
+    postProcessing, runs/, the written meshResolution, the tutorials' CSV,
+    PNG and checks files)."""
+    return [n for n in names
+            if re.fullmatch(r"[0-9.eE+-]+", n)
+            or n in ("postProcessing", "runs", "meshResolution")
+            or n.startswith(("log.", "processor", "fallingSphere.",
+                             "restingSphere.", "cylinderHeight."))]
+
+
 def write_dict(path, obj, body, cls="dictionary"):
     """Write an OpenFOAM dictionary file with a standard header."""
     path = pathlib.Path(path)
