@@ -14,10 +14,19 @@ sent once the run has done 200 steps.
 - SIGINT with writePrecision 17: every double is written exactly, and the
   restart is bit-identical to the uninterrupted run.  This needs everything
   the next step depends on to be on disk: alpha.a, U.a, U.b, p_rbgh, phi.a,
-  phi.b, the time and deltaT (uniform/time).  Euler needs no older time
-  level than the current fields, so nothing else is lost (a backward or
-  CrankNicolson scheme would restart from one level and differ in the first
-  step).
+  phi.b, the diffusivity of the implicit contact-pressure flux
+  (alphaPpDiffusivity, set by the last pressure correction), the time and
+  deltaT (uniform/time), and the mixture flux rebuilt from them exactly as
+  the pressure equation forms it.  Euler needs no older time level than the
+  current fields, so nothing else is lost (a backward or CrankNicolson
+  scheme would restart from one level and differ in the first step).
+
+Because the signal lands at a time that depends on the machine's load, the
+same exactness is also asserted for runs stopped by endTime at fixed times:
+0.239 s (before the bed forms, where a mixture flux rebuilt as
+interpolate(alpha) phi.a + interpolate(beta) phi.b differed from the
+pressure equation's by one rounding and the restart by 2e-15) and 0.7 s (in
+the packed bed, where restarting with alphaPpDiffusivity = 0 gave 1e-6).
 """
 
 import re
@@ -142,3 +151,24 @@ def test_restart_writes_the_end_time(interrupted, tmp_path):
                  writeControl="adjustableRunTime", writeInterval="0.5")
     run("overSedDyMFoam", case, log="log.restart", timeout=300)
     assert time_dirs(case)[-1] == "1", time_dirs(case)
+
+
+@pytest.mark.parametrize("stop", ["0.239", "0.7"])
+def test_restart_at_a_fixed_time_is_exact(column, reference, tmp_path, stop):
+    case = copy(column, tmp_path / "case")
+    controls(case, 17)
+    set_controls(case, endTime=stop)
+    run("overSedDyMFoam", case, log="log.first", timeout=300)
+    assert time_dirs(case) == [stop]
+    if float(stop) > 0.6:
+        # the bed has formed: the contact-pressure flux is implicit and its
+        # diffusivity is part of the state
+        assert read_internal(case / stop / "alpha.a", NCELLS).max() > 0.56
+        assert (case / stop / "alphaPpDiffusivity").is_file()
+    set_controls(case, endTime="1", startFrom="latestTime")
+    run("overSedDyMFoam", case, log="log.restart", timeout=300)
+    for name in FIELDS:
+        result = read_internal(case / "1" / name, NCELLS)
+        expected = read_internal(reference / "1" / name, NCELLS)
+        assert np.array_equal(result, expected), (
+            name, np.max(np.abs(result - expected)))

@@ -199,7 +199,16 @@ surfaceScalarField phib
     fvc::flux(Ub)
 );
 
-// Mixture flux, Eq. 30 (relative to the mesh motion)
+// Mixture flux, Eq. 30 (relative to the mesh motion), formed as the pressure
+// equation forms it, alphaf phi.a + (1 - alphaf) phi.b, so that the flux
+// rebuilt from the written fields at a restart is the flux of the run that
+// wrote them to the last digit
+const auto mixtureFlux = [&]()
+{
+    const surfaceScalarField alphaf(fvc::interpolate(alpha));
+    return tmp<surfaceScalarField>(alphaf*phia + (scalar(1) - alphaf)*phib);
+};
+
 surfaceScalarField phi
 (
     IOobject
@@ -210,7 +219,7 @@ surfaceScalarField phi
         IOobject::NO_READ,
         IOobject::NO_WRITE
     ),
-    fvc::interpolate(alpha)*phia + fvc::interpolate(beta)*phib
+    mixtureFlux()
 );
 
 // Mixture velocity, Eq. 28
@@ -386,10 +395,19 @@ volScalarField muEff
 );
 
 // Diffusivity of the implicit contact-pressure flux in the alpha equation,
-// set by each pressure correction
+// set by each pressure correction for the alpha equation of the next time
+// step.  It is written and read back so that a restart continues the run
+// it was written by to the last digit.
 surfaceScalarField alphaPpDiffusivity
 (
-    IOobject("alphaPpDiffusivity", runTime.timeName(), mesh),
+    IOobject
+    (
+        "alphaPpDiffusivity",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        contactPressure->active() ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+    ),
     mesh,
     dimensionedScalar(dimViscosity, Zero)
 );

@@ -48,7 +48,7 @@ if (mesh.changing())
     if (sedimentPresent)
     {
         fvc::makeRelative(phia, Ua);
-        phi = fvc::interpolate(alpha)*phia + fvc::interpolate(beta)*phib;
+        phi = mixtureFlux();
     }
     else
     {
