@@ -35,13 +35,16 @@ from oversed.foam import read_labelled_columns, run_products
 TUTORIAL = PROJECT / "tutorialsDyM" / "RestingSphereMorphing"
 END_TIME = "0.45"
 
-# The sphere comes to rest on the bed, but its velocity keeps fluctuating at
-# 1.5 % of its peak (C0; 1.1 % on C1) around a slow upward drift: it is
-# lighter than the bed's mixture and the regularised mu(Iv) (Dsmall) has no
-# yield stress.  The 1 % arrest criterion is therefore not met on this mesh.
+# The sphere comes to rest on the bed, but it first rebounds (+16 % of its
+# peak velocity at 0.28 s) and is lifted again at 0.5 s (+4 %) while the bed
+# below it compacts (U.a_z -0.8 mm/s at 5 cm depth, contact pressure +20 %);
+# over the last 20 % of the run its velocity stays at 1.3-1.5 % of the peak
+# (C0; 1.1 % on C1).  Neither the body's acceleration relaxation (0.1, 0.4,
+# 1) nor the viscosity cap nuMax (1, 100) changes these events, so the 1 %
+# arrest criterion is not met on this mesh (tutorialsDyM/README.md).
 DRIFTS = pytest.mark.xfail(
-    reason="the resting sphere's velocity fluctuates at 1.5 % of its peak "
-           "around a slow upward drift (regularised mu(Iv), no yield stress)",
+    reason="the resting sphere rebounds and is lifted again by the "
+           "compacting bed: 1.5 % of its peak velocity late in the run",
     strict=True)
 
 
