@@ -37,12 +37,14 @@ Two short runs:
   * the vertical particle force exceeds the granular Archimedes force: the
     flow lifts the cylinder (the asymmetric stress of Figs. 8-9, the
     mechanism of Sec. 4.4).
-- freed (Allrun -free from the flow run, 0.25 s): since that lift exceeds
-  the weight of the body (density alpha_c rho_s, neutrally buoyant in the
-  packing at rest), the cylinder rises (by more than 0.05 d), and slowly
-  (|v| < u0/2 after the release transient of 0.05 s: a quasi-static
-  motion through the yielding packing, no elastic oscillation (+-0.03 to
-  0.1 m/s without the damping of dynamicMeshDict.free) nor runaway).
+- freed (Allrun -free from the flow run, 0.25 s, Slip and NoSlip): since
+  that lift exceeds the weight of the body (density alpha_c rho_s,
+  neutrally buoyant in the packing at rest), the cylinder rises (by more
+  than 0.05 d), and slowly (|v| < u0/2 after the release transient of
+  0.05 s: a quasi-static motion through the yielding packing, no elastic
+  oscillation (+-0.03 to 0.1 m/s without the damping of
+  dynamicMeshDict.free; +-0.01-0.02 m/s with NoSlip at maxCo 0.1, hence
+  the freed stage's default maxCo 0.02) nor runaway).
 None of these bounds are fitted to the results: each one fails if gravity,
 the contact pressure, the friction or the slip condition are broken
 (e.g. sigma_N ~ 0, or symmetric front/back, or no lift).
@@ -86,12 +88,23 @@ def flow(tmp_path_factory):
                   "-cylinderBC Slip", "-endTime 0.6")
 
 
+def allrun_free(static, case, bc):
+    run(f"./Allrun -free -mesh M0 -cylinderBC {bc} -from '{static}' "
+        f"-case '{case}' -endTime 0.25", TUTORIAL, timeout=600)
+    return case
+
+
 @pytest.fixture(scope="module")
 def free(flow, tmp_path_factory):
-    case = tmp_path_factory.mktemp("cylinder") / "free"
-    run(f"./Allrun -free -mesh M0 -cylinderBC Slip -from '{flow}' -case '{case}' "
-        "-endTime 0.25", TUTORIAL, timeout=600)
-    return case
+    return allrun_free(flow, tmp_path_factory.mktemp("cylinder") / "free",
+                       "Slip")
+
+
+@pytest.fixture(scope="module")
+def free_noslip(tmp_path_factory):
+    root = tmp_path_factory.mktemp("cylinder")
+    flow = allrun(root / "flowNoSlip", "-cylinderBC NoSlip", "-endTime 0.6")
+    return allrun_free(flow, root / "freeNoSlip", "NoSlip")
 
 
 def force_rows(case):
@@ -212,12 +225,14 @@ def test_drag_and_lift(flow):
     assert fy > archimedes
 
 
-def test_freed_cylinder_rises_slowly(free):
-    s = read_state(free)
+@pytest.mark.parametrize("bc", ["Slip", "NoSlip"])
+def test_freed_cylinder_rises_slowly(bc, request):
+    s = read_state(request.getfixturevalue("free" if bc == "Slip"
+                                           else "free_noslip"))
     rise = (s["y"][-1] - s["y"][0]) / D_GRAIN
     late = s["t"] - s["t"][0] > 0.05
     vmax = np.abs(s["v"][late]).max()
-    print(f"freed: rise {rise:+.3f} d in {s['t'][-1] - s['t'][0]:.3f} s, max |v| after "
+    print(f"freed {bc}: rise {rise:+.3f} d in {s['t'][-1] - s['t'][0]:.3f} s, max |v| after "
           f"0.05 s = {vmax:.2e} m/s")
     assert rise > 0.05
     assert vmax < 0.5 * U0
