@@ -118,3 +118,50 @@ def test_parallel_restart_continues_exactly(parallel, sphere, tmp_path):
     dz, dw = relative_difference(parallel, case)
     print(f"parallel restart: displacement {dz:.2e}, velocity {dw:.2e}")
     assert dz < 1e-8 and dw < 1e-8
+
+
+CYLINDER_TUTORIAL = (pathlib.Path(__file__).resolve().parents[1]
+                     / "tutorialsDyM" / "2DCylinderUniformGranularFlow")
+
+
+def surface_stress(case):
+    """Rows x y z nx ny nz pS sigmaN tauT p of the cylinder faces at 0.1 s,
+    sorted by position."""
+    path = next(pathlib.Path(case).glob(
+        "postProcessing/forcesCylinder/*/surfaceStress_0.1.dat"))
+    rows = np.loadtxt(path, comments="#", ndmin=2)
+    return rows[np.lexsort((rows[:, 2], rows[:, 1], rows[:, 0]))]
+
+
+def test_surface_stress_gathered_from_two_ranks(tmp_path):
+    """forcesSed's writeSurfaceStress on 2 ranks writes every face of the
+    body once, with the serial values: the fixed cylinder of
+    2DCylinderUniformGranularFlow (M0, 0.1 s), whose faces are split
+    between the two processors of its simple decomposition."""
+    for name, option in (("serial", ""), ("parallel", "-parallel")):
+        run(f"'{CYLINDER_TUTORIAL}/Allrun' -static -mesh M0 -endTime 0.1 "
+            f"-case {name} {option}", tmp_path, log=f"log.{name}", timeout=600)
+    faces = []
+    for proc in ("processor0", "processor1"):
+        boundary = (tmp_path / "parallel" / proc / "constant" / "polyMesh"
+                    / "boundary").read_text()
+        block = boundary[boundary.index("cylinder"):]
+        faces.append(int(block.split("nFaces")[1].split(";")[0]))
+    serial = surface_stress(tmp_path / "serial")
+    parallel = surface_stress(tmp_path / "parallel")
+    print(f"cylinder faces per processor {faces}, serial {len(serial)}")
+    assert min(faces) > 0 and sum(faces) == len(serial)
+    assert parallel.shape == serial.shape
+    assert np.allclose(parallel[:, :6], serial[:, :6], rtol=0, atol=1e-12)
+    # the pressure of the closed domain is defined up to a constant: its
+    # level, pinned by setReference only to within the solver tolerance,
+    # ends 1e-2 Pa apart (1.5 % of the largest |p| on the cylinder)
+    for rows in (serial, parallel):
+        rows[:, 9] -= rows[:, 9].mean()
+    for column, name in ((6, "pS"), (7, "sigmaN"), (9, "p")):
+        difference = np.max(np.abs(parallel[:, column] - serial[:, column]))
+        scale = np.max(np.abs(serial[:, column]))
+        print(f"{name}: max |parallel - serial| / max = {difference / scale:.1e}")
+        # the contact pressure amplifies the solver-tolerance differences of
+        # alpha by (dp/dalpha)/p ~ 250 in the packing (measured 1e-5)
+        assert scale > 0 and difference < 1e-3 * scale, name

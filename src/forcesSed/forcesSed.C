@@ -18,8 +18,7 @@ License
 #include "fvcGrad.H"
 #include "IOdictionary.H"
 #include "processorPolyPatch.H"
-#include "UIPstream.H"
-#include "UOPstream.H"
+#include "ListListOps.H"
 #include "sedimentChecks.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -687,8 +686,7 @@ void Foam::functionObjects::forcesSed::writeSurfaceStress()
 
     tmp<volTensorField> tgradUa(fvc::grad(Ua));
 
-    // Rows of this processor, flattened (a list of lists of lists does not
-    // stream between processors): x y z nx ny nz pS sigmaN tauT p
+    // Rows of this processor, flattened: x y z nx ny nz pS sigmaN tauT p
     constexpr label nColumns = 10;
     DynamicList<scalar> rows;
     for (const label patchi : patchIDs_)
@@ -725,53 +723,14 @@ void Foam::functionObjects::forcesSed::writeSurfaceStress()
         }
     }
 
-    // All rows on the master, processor by processor (raw buffers: a
-    // processor without faces of the body sends an empty list)
-    scalarField allRows;
-    const auto commsType = Pstream::commsTypes::scheduled;
-    if (Pstream::master())
-    {
-        DynamicList<scalar> all(rows);
-        for (label proci = 1; proci < Pstream::nProcs(); ++proci)
-        {
-            label nValues = 0;
-            UIPstream::read
-            (
-                commsType, proci, reinterpret_cast<char*>(&nValues),
-                sizeof(label)
-            );
-            scalarField procRows(nValues);
-            if (nValues)
-            {
-                UIPstream::read
-                (
-                    commsType, proci,
-                    reinterpret_cast<char*>(procRows.data()),
-                    nValues*sizeof(scalar)
-                );
-            }
-            all.append(procRows);
-        }
-        allRows.transfer(all);
-    }
-    else
-    {
-        const label nValues = rows.size();
-        UOPstream::write
-        (
-            commsType, Pstream::masterNo(),
-            reinterpret_cast<const char*>(&nValues), sizeof(label)
-        );
-        if (nValues)
-        {
-            UOPstream::write
-            (
-                commsType, Pstream::masterNo(),
-                reinterpret_cast<const char*>(rows.cdata()),
-                nValues*sizeof(scalar)
-            );
-        }
-    }
+    // All rows on the master, in the order of the processors
+    List<scalarField> procRows(Pstream::nProcs());
+    procRows[Pstream::myProcNo()].transfer(rows);
+    Pstream::gatherList(procRows);
+    const scalarField allRows
+    (
+        ListListOps::combine<scalarField>(procRows, accessOp<scalarField>())
+    );
 
     if (Pstream::master() && writeToFile())
     {
