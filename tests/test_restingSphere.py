@@ -17,9 +17,13 @@ Checks, from the body state and the forcesSed contributions:
   moved mesh of the last time passes checkMesh;
 - the tutorial's CSV and PNG are written.
 
-The run lasts 0.45 s: the sphere touches the bed at 0.18 s and has slowed
-to 1.5 % of its peak velocity by 0.4 s on this mesh; the 1 % criterion is a
-strict xfail (DRIFTS below).
+The run lasts 1.3 s (165 CPU s): the sphere touches the bed at 0.18 s,
+sinks to its deepest point at 0.23 s and then bobs on the bed like a body
+floating in the mixture of grains and water (which is denser than the
+sphere): up by 16 % of its peak velocity at 0.28 s, 4 % at 0.53 s, 1.3 % at
+0.77 s, a period of 0.26 s (zero crossings of w at 0.227, 0.351, 0.483 s),
+damped by the friction; |w| stays below 1 % of the peak from 0.84 s (0.43 %
+over the last 20 %).  A run of 0.45 s ends inside the second bob (1.3-1.5 %).
 """
 
 import re
@@ -33,19 +37,7 @@ from oversed.body import read_state
 from oversed.foam import read_labelled_columns, run_products
 
 TUTORIAL = PROJECT / "tutorialsDyM" / "RestingSphereMorphing"
-END_TIME = "0.45"
-
-# The sphere comes to rest on the bed, but it first rebounds (+16 % of its
-# peak velocity at 0.28 s) and is lifted again at 0.5 s (+4 %) while the bed
-# below it compacts (U.a_z -0.8 mm/s at 5 cm depth, contact pressure +20 %);
-# over the last 20 % of the run its velocity stays at 1.3-1.5 % of the peak
-# (C0; 1.1 % on C1).  Neither the body's acceleration relaxation (0.1, 0.4,
-# 1) nor the viscosity cap nuMax (1, 100) changes these events, so the 1 %
-# arrest criterion is not met on this mesh (tutorialsDyM/README.md).
-DRIFTS = pytest.mark.xfail(
-    reason="the resting sphere rebounds and is lifted again by the "
-           "compacting bed: 1.5 % of its peak velocity late in the run",
-    strict=True)
+END_TIME = "1.3"
 
 
 
@@ -79,7 +71,6 @@ def late(t):
     return t >= t[0] + 0.8 * (t[-1] - t[0])
 
 
-@DRIFTS
 def test_sphere_touches_the_bed_and_stops(case):
     s = read_state(case)
     radius, z_bed = geometry(case)
