@@ -2,7 +2,6 @@
 and small readers/writers of OpenFOAM case files."""
 
 import functools
-import os
 import pathlib
 import shutil
 import subprocess

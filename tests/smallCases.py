@@ -11,6 +11,7 @@ from conftest import PROJECT, copy_case, run
 
 SPHERE_TUTORIAL = PROJECT / "tutorialsDyM" / "FallingSphereMorphing"
 OVERSET_TUTORIAL = PROJECT / "tutorialsDyM" / "FallingSphereOverset"
+CYLINDER_TUTORIAL = PROJECT / "tutorialsDyM" / "2DCylinderUniformGranularFlow"
 
 
 def set_controls(case, **entries):

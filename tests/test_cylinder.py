@@ -57,11 +57,12 @@ import re
 import numpy as np
 import pytest
 
-from conftest import PROJECT, run
+from conftest import run
 from oversed.body import read_state
 from oversed.foam import latest_time, read_internal, read_labelled_columns
+from smallCases import CYLINDER_TUTORIAL
 
-TUTORIAL = PROJECT / "tutorialsDyM" / "2DCylinderUniformGranularFlow"
+TUTORIAL = CYLINDER_TUTORIAL
 RHO_S, RHO_F, G, D_GRAIN, U0 = 2500.0, 50.0, 9.81, 1.5e-3, 0.01
 D_CYL = 3.3 * D_GRAIN
 AREA = math.pi * D_CYL**2 / 4

@@ -21,7 +21,6 @@ against u_max with that confinement allowance (12 %); on a domain twice as
 large (13.3 D, M0 mesh with the same cells near the body) it is checked
 against u_max within 6 %."""
 
-import math
 import re
 import shutil
 
@@ -38,8 +37,6 @@ TUTORIALS = PROJECT / "tutorialsDyM"
 RHO_F, RHO_OBJ, NU_F, G = 970.0, 1120.0, 3.845e-4, 9.81
 
 
-
-
 def tutorial(name, tmp_path_factory, mesh="M1", options="", edit=None):
     case = tmp_path_factory.mktemp(name) / name
     shutil.copytree(TUTORIALS / name, case, ignore=run_products)
@@ -47,8 +44,6 @@ def tutorial(name, tmp_path_factory, mesh="M1", options="", edit=None):
         edit(case)
     run(f"./Allrun -mesh {mesh} {options}", case, log="log.Allrun")
     return case
-
-
 
 
 @pytest.fixture(scope="module")

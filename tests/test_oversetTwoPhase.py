@@ -34,10 +34,6 @@ NU_F = 3.845e-4
 END_TIME = 0.05
 
 
-
-
-
-
 def edit(path, old, new):
     text = path.read_text()
     assert old in text, f"{path}: '{old}' not found"

@@ -25,7 +25,7 @@ import numpy as np
 import pytest
 
 from conftest import run
-from smallCases import build_sphere, copy, set_controls
+from smallCases import CYLINDER_TUTORIAL, build_sphere, copy, set_controls
 
 END = "0.12"
 STOP = "0.04"
@@ -118,10 +118,6 @@ def test_parallel_restart_continues_exactly(parallel, sphere, tmp_path):
     dz, dw = relative_difference(parallel, case)
     print(f"parallel restart: displacement {dz:.2e}, velocity {dw:.2e}")
     assert dz < 1e-8 and dw < 1e-8
-
-
-CYLINDER_TUTORIAL = (pathlib.Path(__file__).resolve().parents[1]
-                     / "tutorialsDyM" / "2DCylinderUniformGranularFlow")
 
 
 def surface_stress(case):

@@ -40,8 +40,6 @@ TUTORIAL = PROJECT / "tutorialsDyM" / "RestingSphereMorphing"
 END_TIME = "1.3"
 
 
-
-
 @pytest.fixture(scope="module")
 def case(tmp_path_factory):
     target = tmp_path_factory.mktemp("restingSphere") / "RestingSphereMorphing"

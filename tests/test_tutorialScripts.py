@@ -14,10 +14,9 @@ Each check also asserts that nothing was created inside the tutorial.
 
 import shutil
 
-from conftest import PROJECT, run
-from smallCases import OVERSET_TUTORIAL, SPHERE_TUTORIAL, time_dirs
-
-CYLINDER_TUTORIAL = PROJECT / "tutorialsDyM" / "2DCylinderUniformGranularFlow"
+from conftest import run
+from smallCases import (CYLINDER_TUTORIAL, OVERSET_TUTORIAL, SPHERE_TUTORIAL,
+                        time_dirs)
 
 
 def tutorial_entries(tutorial):

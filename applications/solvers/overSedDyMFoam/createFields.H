@@ -199,13 +199,12 @@ surfaceScalarField phib
     fvc::flux(Ub)
 );
 
-// Mixture flux, Eq. 30 (relative to the mesh motion), formed as the pressure
-// equation forms it, alphaf phi.a + (1 - alphaf) phi.b, so that the flux
-// rebuilt from the written fields at a restart is the flux of the run that
-// wrote them to the last digit
-const auto mixtureFlux = [&]()
+// Mixture flux, Eq. 30 (relative to the mesh motion), alphaf phi.a +
+// (1 - alphaf) phi.b: one expression for the pressure equation, the start-up
+// and the mesh motion, so that the flux rebuilt from the written fields at a
+// restart is the flux of the run that wrote them to the last digit
+const auto mixtureFlux = [&](const surfaceScalarField& alphaf)
 {
-    const surfaceScalarField alphaf(fvc::interpolate(alpha));
     return tmp<surfaceScalarField>(alphaf*phia + (scalar(1) - alphaf)*phib);
 };
 
@@ -219,7 +218,7 @@ surfaceScalarField phi
         IOobject::NO_READ,
         IOobject::NO_WRITE
     ),
-    mixtureFlux()
+    mixtureFlux(fvc::interpolate(alpha))
 );
 
 // Mixture velocity, Eq. 28

@@ -48,7 +48,7 @@ if (mesh.changing())
     if (sedimentPresent)
     {
         fvc::makeRelative(phia, Ua);
-        phi = mixtureFlux();
+        phi = mixtureFlux(fvc::interpolate(alpha));
     }
     else
     {

@@ -245,7 +245,7 @@
         Ub = rDenom*(Ubstar + coupleb()*Uastar);
 
         #include "setWallFluxes.H"
-        phi = alphaf*phia + betaf*phib;
+        phi = mixtureFlux(alphaf);
 
         // In the packed bed (where the contact pressure acts) the mixture
         // part of the cell velocities follows the conservative mixture flux
