@@ -45,6 +45,9 @@ Two short runs:
   oscillation (+-0.03 to 0.1 m/s without the damping of
   dynamicMeshDict.free; +-0.01-0.02 m/s with NoSlip at maxCo 0.1, hence
   the freed stage's default maxCo 0.02) nor runaway).
+- with a free rigid lid on top (-top lid, the DEM's glued top layer; 20 d
+  channel, NoSlip, 0.3 s): the lid moves as one body between rest and u0
+  and the grains exert no net force on it.
 None of these bounds are fitted to the results: each one fails if gravity,
 the contact pressure, the friction or the slip condition are broken
 (e.g. sigma_N ~ 0, or symmetric front/back, or no lift).
@@ -59,7 +62,8 @@ import pytest
 
 from conftest import run
 from oversed.body import read_state
-from oversed.foam import latest_time, read_internal, read_labelled_columns
+from oversed.foam import (latest_time, read_internal, read_labelled_columns,
+                          read_patch_value)
 from smallCases import CYLINDER_TUTORIAL
 
 TUTORIAL = CYLINDER_TUTORIAL
@@ -237,3 +241,43 @@ def test_freed_cylinder_rises_slowly(bc, request):
           f"0.05 s = {vmax:.2e} m/s")
     assert rise > 0.05
     assert vmax < 0.5 * U0
+
+
+@pytest.fixture(scope="module")
+def lid(tmp_path_factory):
+    """The DEM's 20 d channel with a free rigid lid on top (0.3 s, NoSlip:
+    the cylinder holds the upper layer back the most)."""
+    return allrun(tmp_path_factory.mktemp("cylinder") / "lid", "-length 20",
+                  "-top lid", "-cylinderBC NoSlip", "-endTime 0.3")
+
+
+def test_free_lid_carries_no_net_force(lid):
+    """freeLidVelocity: the top moves as one body, tangentially, at a speed
+    between rest and u0 (driven by the grains below, held back by the
+    cylinder), and the frictional traction of the grains on it sums to zero:
+    sum of muFra (U_lid - U_P) / dy dx over the top faces, below 1 % of the
+    drag on the cylinder (a lid at rest would carry about the drag, one at
+    u0 30 times it)."""
+    t = latest_time(lid)
+    lid_velocity = read_patch_value(lid / t / "U.a", "top")
+    assert lid_velocity.shape == (1, 3)
+    u_lid = lid_velocity[0]
+    assert u_lid[1] == 0 and 0 < u_lid[0] < U0
+    mu = read_patch_value(lid / t / "muFra", "top")
+    faces = read_patch_value(lid / t / "C", "top")
+    centres = read_internal(lid / t / "C")
+    ua = read_internal(lid / t / "U.a")
+    wall_cell = [np.argmin(np.hypot(*(centres[:, :2] - f[:2]).T)) for f in faces]
+    dy = faces[:, 1] - centres[wall_cell, 1]
+    # face widths: the square's nT = 13 faces over 4 D, nX = 4 on each side
+    near = np.abs(faces[:, 0] - XC) < 2 * D_CYL
+    dx = np.where(near, 4 * D_CYL / 13, (10 * D_GRAIN - 2 * D_CYL) / 4)
+    assert dx.sum() == pytest.approx(20 * D_GRAIN)
+
+    def lid_force(u):
+        return np.sum(mu * (u - ua[wall_cell, 0]) / dy * dx)
+
+    drag = force_rows(lid)["total_x"][-1]
+    print(f"lid: U = {u_lid[0] / U0:.3f} u0, net force {lid_force(u_lid[0]):.2e} N/m "
+          f"(at rest {lid_force(0.0):.2e}, at u0 {lid_force(U0):.2e}), drag {drag:.3f} N/m")
+    assert abs(lid_force(u_lid[0])) < 0.01 * drag

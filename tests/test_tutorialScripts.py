@@ -10,9 +10,16 @@ is a path from the directory the user called them in:
   freed cylinder from it.
 
 Each check also asserts that nothing was created inside the tutorial.
+Last, the channel length option of the cylinder's setMesh (-length, for the
+comparison with a DEM domain of the same length) builds the channel it
+states.
 """
 
+import re
 import shutil
+
+import numpy as np
+import pytest
 
 from conftest import run
 from smallCases import (CYLINDER_TUTORIAL, OVERSET_TUTORIAL, SPHERE_TUTORIAL,
@@ -61,3 +68,28 @@ def test_cylinder_runs_in_relative_cases(tmp_path):
     assert float(time_dirs(tmp_path / "freed")[-1]) > 0.9 * 0.008
     assert (tmp_path / "freed" / "cylinderHeight.csv").is_file()
     assert tutorial_entries(CYLINDER_TUTORIAL) == before
+
+
+def test_cylinder_channel_of_another_length(tmp_path):
+    """setMesh -length 40 M0: the channel spans 40 d around the unmoved
+    cylinder (x = 0.06375 +- 0.03 m), its side blocks keep the M0 spacing of
+    the square around the cylinder (0.0198 m / 13, nX = ceil(20.1 / 1.523)
+    = 14 cells each), 2013 cells, and the cyclic pair matches (checkMesh
+    OK)."""
+    case = tmp_path / "L40"
+    shutil.copytree(CYLINDER_TUTORIAL / "system", case / "system")
+    run(f"'{CYLINDER_TUTORIAL}/setMesh' -case L40 -length 40 M0", tmp_path)
+    run("blockMesh", case, log="log.blockMesh")
+    check = run("checkMesh", case, log="log.checkMesh").stdout
+    assert "Mesh OK." in check, check
+    assert int(re.search(r"^\s*cells:\s+(\d+)", check, re.M).group(1)) == 2013
+    text = (case / "constant" / "polyMesh" / "points").read_text()
+    body = text[text.index("(", text.index("\n(") - 1):]
+    points = np.array(re.findall(r"\(([-\d.e+]+) ([-\d.e+]+) ([-\d.e+]+)\)",
+                                 body), dtype=float)
+    x = points[:, 0]
+    assert x.min() == pytest.approx(0.06375 - 0.03, abs=1e-9)
+    assert x.max() == pytest.approx(0.06375 + 0.03, abs=1e-9)
+    spacing = np.diff(np.unique(np.round(x[x < 0.06375 - 0.0099 + 1e-9], 9)))
+    assert spacing.max() <= 0.0198 / 13 * (1 + 1e-6)
+    assert spacing.max() > 0.9 * 0.0198 / 13

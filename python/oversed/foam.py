@@ -41,6 +41,28 @@ def read_internal(path, ncells=None):
     return np.array([[float(x) for x in v.split()] for v in vectors])
 
 
+def read_patch_value(path, patch):
+    """The 'value' entry of one patch of a volField file as a numpy array
+    (one row per face; a uniform value gives a single row)."""
+    text = pathlib.Path(path).read_text()
+    start = re.search(r"\n\s*%s\s*\n\s*\{" % re.escape(patch),
+                      text[text.index("boundaryField"):])
+    if not start:
+        raise ValueError(f"no patch {patch} in {path}")
+    entry = text[text.index("boundaryField") + start.end():]
+    value = entry[re.search(r"\bvalue\s+", entry).end():]
+    if value.startswith("uniform"):
+        item = value[len("uniform"):].split(";")[0].strip()
+        return np.atleast_2d(np.array(item.strip("()").split(), dtype=float))
+    match = re.match(r"nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", value)
+    kind, n = match.group(1), int(match.group(2))
+    body = value[match.end():]
+    if kind == "scalar":
+        return np.array(body.split(None, n)[:n], dtype=float)
+    vectors = re.findall(r"\(([^()]*)\)", body)[:n]
+    return np.array([[float(x) for x in v.split()] for v in vectors])
+
+
 def read_columns(path):
     """Whitespace columns of an OpenFOAM postProcessing .dat file (comment
     lines start with '#'; brackets are ignored)."""
