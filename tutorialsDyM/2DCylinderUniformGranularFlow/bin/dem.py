@@ -57,11 +57,12 @@ def stress_theta(cases):
 
 
 def heights(cases):
-    """[(case name, t [s], dz/d)] of the freed phase (cases with the file)."""
+    """[(case name, t [s], dz/d)] of the finished freed phases among the
+    cases (a running one has a partial cyl_height.csv)."""
     out = []
     for c in cases:
         f = c / "cyl_height.csv"
-        if f.is_file():
+        if f.is_file() and (c / "phase_freed_done.json").is_file():
             h = read_csv(f)
             if len(h["t_s"]):
                 out.append((c.name, h["t_s"], h["dz_cyl_d"]))
