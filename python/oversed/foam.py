@@ -22,45 +22,44 @@ def _internal_field_text(text):
     return text[match.end():]
 
 
-def read_internal(path, ncells=None):
-    """internalField of a volScalarField/volVectorField as a numpy array
-    (uniform values are expanded when ncells is given)."""
-    text = _internal_field_text(pathlib.Path(path).read_text())
+def _parse_value(text):
+    """The value that starts text ('uniform X;' or 'nonuniform List<T> N
+    (...)'): (True, the single value as a 1-D array) or (False, the list)."""
     if text.startswith("uniform"):
         value = text[len("uniform"):].split(";")[0].strip()
-        if value.startswith("("):
-            arr = np.array([float(v) for v in value.strip("()").split()])
-            return np.tile(arr, (ncells or 1, 1))
-        return np.full(ncells or 1, float(value))
+        return True, np.array(value.strip("()").split(), dtype=float)
     match = re.match(r"nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", text)
     kind, n = match.group(1), int(match.group(2))
     body = text[match.end():]
     if kind == "scalar":
-        return np.array(body.split(None, n)[:n], dtype=float)
+        return False, np.array(body.split(None, n)[:n], dtype=float)
     vectors = re.findall(r"\(([^()]*)\)", body)[:n]
-    return np.array([[float(x) for x in v.split()] for v in vectors])
+    return False, np.array([[float(x) for x in v.split()] for v in vectors])
+
+
+def read_internal(path, ncells=None):
+    """internalField of a volScalarField/volVectorField as a numpy array
+    (uniform values are expanded when ncells is given)."""
+    uniform, value = _parse_value(
+        _internal_field_text(pathlib.Path(path).read_text()))
+    if not uniform:
+        return value
+    if value.size > 1:
+        return np.tile(value, (ncells or 1, 1))
+    return np.full(ncells or 1, value[0])
 
 
 def read_patch_value(path, patch):
     """The 'value' entry of one patch of a volField file as a numpy array
     (one row per face; a uniform value gives a single row)."""
     text = pathlib.Path(path).read_text()
-    start = re.search(r"\n\s*%s\s*\n\s*\{" % re.escape(patch),
-                      text[text.index("boundaryField"):])
+    boundary = text[text.index("boundaryField"):]
+    start = re.search(r"\n\s*%s\s*\n\s*\{" % re.escape(patch), boundary)
     if not start:
         raise ValueError(f"no patch {patch} in {path}")
-    entry = text[text.index("boundaryField") + start.end():]
-    value = entry[re.search(r"\bvalue\s+", entry).end():]
-    if value.startswith("uniform"):
-        item = value[len("uniform"):].split(";")[0].strip()
-        return np.atleast_2d(np.array(item.strip("()").split(), dtype=float))
-    match = re.match(r"nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", value)
-    kind, n = match.group(1), int(match.group(2))
-    body = value[match.end():]
-    if kind == "scalar":
-        return np.array(body.split(None, n)[:n], dtype=float)
-    vectors = re.findall(r"\(([^()]*)\)", body)[:n]
-    return np.array([[float(x) for x in v.split()] for v in vectors])
+    entry = boundary[start.end():]
+    uniform, value = _parse_value(entry[re.search(r"\bvalue\s+", entry).end():])
+    return np.atleast_2d(value) if uniform else value
 
 
 def read_columns(path):
