@@ -10,6 +10,7 @@ is a path from the directory the user called them in:
   freed cylinder from it.
 
 Each check also asserts that nothing was created inside the tutorial.
+The cap of the frictional viscosity (Allrun -nuMax) reaches the cases.
 Last, the channel length option of the cylinder's setMesh (-length, for the
 comparison with a DEM domain of the same length) builds the channel it
 states.
@@ -22,6 +23,7 @@ import numpy as np
 import pytest
 
 from conftest import run
+from oversed.foam import read_internal
 from smallCases import (CYLINDER_TUTORIAL, OVERSET_TUTORIAL, SPHERE_TUTORIAL,
                         time_dirs)
 
@@ -93,3 +95,23 @@ def test_cylinder_channel_of_another_length(tmp_path):
     spacing = np.diff(np.unique(np.round(x[x < 0.06375 - 0.0099 + 1e-9], 9)))
     assert spacing.max() <= 0.0198 / 13 * (1 + 1e-6)
     assert spacing.max() > 0.9 * 0.0198 / 13
+
+
+def test_cylinder_nuMax_caps_the_frictional_viscosity(tmp_path):
+    """Allrun -nuMax 0.5 writes the cap into the static case and the freed
+    stage keeps it; the frictional viscosity nu_s = muFra / rho_s (Eq. 16)
+    never exceeds it and sits at it in the plug (the bed starts as a block
+    at u0: most of it unsheared)."""
+    run(f"'{CYLINDER_TUTORIAL}/Allrun' -static -mesh M0 -length 20 -nuMax 0.5 "
+        "-case fixed -endTime 0.1", tmp_path, log="log.fixed", timeout=600)
+    run(f"'{CYLINDER_TUTORIAL}/Allrun' -free -mesh M0 -length 20 -from fixed "
+        "-case freed -endTime 0.004", tmp_path, log="log.freed", timeout=600)
+    for case in ("fixed", "freed"):
+        text = (tmp_path / case / "constant" / "transportProperties").read_text()
+        assert float(re.search(r"^nuMax\s+([^;]+);", text, re.M).group(1)) == 0.5
+    latest = tmp_path / "fixed" / time_dirs(tmp_path / "fixed")[-1]
+    nu_s = read_internal(latest / "muFra") / 2500.0
+    dense = read_internal(latest / "alpha.a") > 0.5
+    assert nu_s.max() <= 0.5 * (1 + 1e-9)
+    assert np.mean(nu_s[dense] >= 0.5 * (1 - 1e-6)) > 0.5
+    assert np.mean(nu_s[dense] < 0.5 * (1 - 1e-6)) > 0.01

@@ -1,6 +1,7 @@
-"""Numbers read from the logs of a tutorial case run by meshStudy and
-lengthStudy: the cell count (checkMesh) and the solver's CPU time (its last
-ExecutionTime)."""
+"""Numbers read from the logs of a tutorial case run by meshStudy,
+lengthStudy and nuMaxStudy: the cell count (checkMesh) and the solver's CPU
+time (its last ExecutionTime, summed over the logs of restarts,
+log.overSedDyMFoam.<n>)."""
 
 import re
 
@@ -17,4 +18,5 @@ def cells(case):
 
 
 def solver_cpu(case):
-    return last_float(case / "log.overSedDyMFoam", r"ExecutionTime = ([0-9.eE+-]+) s")
+    logs = [case / "log.overSedDyMFoam"] + sorted(case.glob("log.overSedDyMFoam.*"))
+    return sum(last_float(log, r"ExecutionTime = ([0-9.eE+-]+) s") for log in logs)
