@@ -5,7 +5,6 @@ upper-layer measures, and one row per continuum case or per DEM domain."""
 import json
 import math
 import pathlib
-import re
 import sys
 
 import numpy as np
@@ -107,7 +106,7 @@ def dem_rows():
         sd = (lambda a: float(a.std(ddof=1)) if len(a) > 1 else float("nan"))
         rows.append({
             "model": "YADE", "condition": "DEM",
-            "L_d": float(re.match(r"L([0-9.]+)", grp).group(1)),
+            "L_d": dem.group_length(grp),
             "packings": len(cases), "cells": "", "cpu_static_s": "", "cpu_free_s": "",
             "peak_sigmaN": float(peaks.mean()), "peak_theta_deg": "",
             "Fx_Npm": float(fx.mean()), "Fx_sd": sd(fx),
@@ -122,3 +121,17 @@ def dem_rows():
             "rmse_vs_dem_same_L_d": "", "dem_rise_same_L_d": "",
         })
     return rows
+
+
+def fmt(v, spec):
+    """A number formatted with spec, '–' for a blank or nan."""
+    return format(v, spec) if isinstance(v, (int, float)) and v == v else "–"
+
+
+def write_csv(rows, path):
+    """The rows (dicts with the keys of the first) as a CSV file."""
+    keys = list(rows[0])
+    with open(path, "w") as f:
+        f.write(",".join(keys) + "\n")
+        for r in rows:
+            f.write(",".join(f"{r[k]}" for k in keys) + "\n")

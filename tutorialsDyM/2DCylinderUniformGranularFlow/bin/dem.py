@@ -28,6 +28,11 @@ def read_csv(path):
     return {n: data[:, i] for i, n in enumerate(names)}
 
 
+def group_length(group):
+    """Domain length L [d] of a group name (L<L>_W<W>[tag])."""
+    return float(re.match(r"L([0-9.]+)", group).group(1))
+
+
 def groups(results=RESULTS, need="stress_theta.csv"):
     """{group: [case directories having the file need]}, sorted by L.  Only
     cases whose phase that writes need has finished count (cyl_height.csv:
@@ -42,10 +47,7 @@ def groups(results=RESULTS, need="stress_theta.csv"):
         if (m and (d / need).is_file()
                 and (d / f"phase_{phase}_done.json").is_file()):
             out.setdefault(m.group(1) + (m.group(3) or ""), []).append(d)
-
-    def length(g):
-        return float(re.match(r"L([0-9.]+)", g).group(1))
-    return dict(sorted(out.items(), key=lambda kv: length(kv[0])))
+    return dict(sorted(out.items(), key=lambda kv: group_length(kv[0])))
 
 
 def stress_theta(cases):
