@@ -10,7 +10,8 @@ is a path from the directory the user called them in:
   freed cylinder from it.
 
 Each check also asserts that nothing was created inside the tutorial.
-The cap of the frictional viscosity (Allrun -nuMax) reaches the cases.
+The cap of the frictional viscosity (Allrun -nuMax) and the static friction
+mu_s (-mus) reach the cases.
 Last, the channel length option of the cylinder's setMesh (-length, for the
 comparison with a DEM domain of the same length) builds the channel it
 states.
@@ -115,3 +116,19 @@ def test_cylinder_nuMax_caps_the_frictional_viscosity(tmp_path):
     assert nu_s.max() <= 0.5 * (1 + 1e-9)
     assert np.mean(nu_s[dense] >= 0.5 * (1 - 1e-6)) > 0.5
     assert np.mean(nu_s[dense] < 0.5 * (1 - 1e-6)) > 0.01
+
+
+def test_cylinder_mus_reaches_both_stages(tmp_path):
+    """Allrun -mus 0.3 sets mu_s of the mu(I) rheology in the static case, the
+    solver runs with it, and the freed stage started from that case keeps it
+    without being told."""
+    run(f"'{CYLINDER_TUTORIAL}/Allrun' -static -mesh M0 -length 20 -mus 0.3 "
+        "-case fixed -endTime 0.1", tmp_path, log="log.fixed", timeout=600)
+    run(f"'{CYLINDER_TUTORIAL}/Allrun' -free -mesh M0 -length 20 -from fixed "
+        "-case freed -endTime 0.004", tmp_path, log="log.freed", timeout=600)
+    for case in ("fixed", "freed"):
+        text = (tmp_path / case / "constant"
+                / "granularRheologyProperties").read_text()
+        assert float(re.search(r"^mus\s+([^;]+);", text, re.M).group(1)) == 0.3
+        log = (tmp_path / case / "log.overSedDyMFoam").read_text()
+        assert re.search(r"^\s*mus: 0\.3,", log, re.M)

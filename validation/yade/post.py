@@ -9,15 +9,22 @@ Groups the cases by everything but the seed (e.g. L20_W7, L40_W7) and writes, in
   height_<group>.csv         cylinder height (dz/d) vs time: mean, RMS spread, per seed
   summary.csv / summary.md   per case and per group: peak sigma_N and its angle, mean forces, final height,
                              cost (wall/cpu s per simulated s)
-  fig_stress_theta.png, fig_height.png, fig_force_fixed.png, fig_profile.png, fig_fields_<group>.png
+  friction_<group>.csv       effective friction mu = tau/p of the dense (phi > 0.5) cells of the fixed-cylinder
+                             fields in bins of the inertial number I (all seeds pooled: median, quartiles), with
+                             the continuum's mu(I) of Table 3 (mu_s 0.4, mu_2 0.7, I_0 0.3) at the median I
+  fig_stress_theta.png, fig_height.png, fig_force_fixed.png, fig_profile.png, fig_fields_<group>.png,
+  fig_friction.png
 """
-import os, sys, re, json, glob, math
+import os, sys, re, json, glob
 import numpy as np
 import matplotlib
 matplotlib.use('Agg')
 import matplotlib.pyplot as plt
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, '..', '..', 'python'))
+from oversed.friction import effective_friction, friction_by_inertial_number, mu_of_I  # noqa: E402
+
 args = [a for a in sys.argv[1:] if not a.startswith('--')]
 RES = os.path.abspath(args[0]) if args else os.path.join(HERE, 'results')
 REBIN = None
@@ -28,6 +35,9 @@ os.makedirs(OUT, exist_ok=True)
 
 PAPER_DEM_PEAK = 66.0     # paper Sec. 4.4: YADE sigma_N peak / (rho g d), peak "between 20 and 30 deg"
 PAPER_DEM_PEAK_THETA = 30.0
+DENSE_PHI = 0.5           # cells of the packing, not of the gap under the lid or the cylinder's surroundings
+SHEARED_I = 1e-3          # I above which a cell flows (below: the plug, tau/p under the yield value)
+I_EDGES = [0, 1e-3, 3e-3, 1e-2, 3e-2, 1]
 
 
 def read_csv(path):
@@ -54,7 +64,9 @@ for dd in sorted(glob.glob(os.path.join(RES, '*', ''))):
     group = 'L%s_W%s%s' % (m.group(1), m.group(2), m.group(4) or '')
     c = dict(name=name, group=group, L=float(m.group(1)), W=float(m.group(2)), seed=int(m.group(3)), dir=dd)
     c['stress'] = read_csv(os.path.join(dd, 'stress_theta.csv'))
-    c['height'] = read_csv(os.path.join(dd, 'cyl_height.csv'))
+    # a running freed phase has a partial cyl_height.csv
+    c['height'] = read_csv(os.path.join(dd, 'cyl_height.csv')) \
+        if os.path.exists(os.path.join(dd, 'phase_freed_done.json')) else None
     c['force'] = read_csv(os.path.join(dd, 'force_fixed.csv'))
     c['profile'] = read_csv(os.path.join(dd, 'profile_fixed.csv'))
     c['fields'] = os.path.join(dd, 'fields_fixed.csv') if os.path.exists(os.path.join(dd, 'fields_fixed.csv')) else None
@@ -80,6 +92,13 @@ groups = sorted(set(c['group'] for c in cases.values()), key=lambda g: (float(g.
 print('cases:', ', '.join(sorted(cases)))
 
 
+colors = plt.rcParams['axes.prop_cycle'].by_key()['color']
+
+
+def colors_of(i):
+    return colors[i % len(colors)]
+
+
 def rebin(th, s, n):
     if n is None or n >= len(th):
         return th, s
@@ -87,12 +106,49 @@ def rebin(th, s, n):
     return th[:n * f].reshape(n, f).mean(1), s[:n * f].reshape(n, f).mean(1)
 
 
+# ------------------------------------------------------------------------ effective friction of the flow
+# mu = tau/p against I in the dense cells of the fixed-cylinder fields, all seeds of a group pooled: the
+# friction the grains develop, to set against the continuum's mu(I).
+sheared_mu = {}
+figM, axM = plt.subplots(figsize=(6.5, 4.5))
+for gi, g in enumerate(groups):
+    fl = [c for c in cases.values() if c['group'] == g and c['fields'] and c['pfix']]
+    if not fl:
+        continue
+    MU, II = [], []
+    for c in fl:
+        prm = c['pfix']['params']
+        mu, I, phi = effective_friction(np.genfromtxt(c['fields'], delimiter=',', names=True),
+                                        prm['d'], prm['u0'], prm['g'])
+        dense = phi > DENSE_PHI
+        MU.append(mu[dense])
+        II.append(I[dense])
+    MU, II = np.concatenate(MU), np.concatenate(II)
+    sheared_mu[g] = float(np.median(MU[II >= SHEARED_I]))
+    fr = friction_by_inertial_number(MU, II, I_EDGES)
+    np.savetxt(os.path.join(OUT, 'friction_%s.csv' % g),
+               np.c_[np.array(fr), mu_of_I(np.array(fr)[:, 3])], delimiter=',', comments='', fmt='%.5g',
+               header='I_low,I_high,cells,I_median,mu_median,mu_q25,mu_q75,mu_of_I_continuum')
+    fr = np.array(fr)
+    axM.errorbar(fr[:, 3], fr[:, 4], yerr=[fr[:, 4] - fr[:, 5], fr[:, 6] - fr[:, 4]], marker='o', capsize=3,
+                 color=colors_of(gi), label='%s, %d seeds (median over I > %g: %.3f)'
+                 % (g, len(fl), SHEARED_I, sheared_mu[g]))
+Iline = np.logspace(-4.5, -1, 100)
+axM.plot(Iline, mu_of_I(Iline), 'k--', label=r'continuum $\mu(I)$: $\mu_s$ 0.4, $\mu_2$ 0.7, $I_0$ 0.3')
+axM.set_xscale('log')
+axM.set_xlabel(r'$I = \dot\gamma d/\sqrt{p/\rho_s}$')
+axM.set_ylabel(r'$\tau/p$ (median, quartiles)')
+axM.grid(alpha=0.3)
+axM.legend(fontsize=7)
+figM.tight_layout()
+figM.savefig(os.path.join(OUT, 'fig_friction.png'), dpi=130)
+
+
 rows, grows = [], []
 figS, axS = plt.subplots(figsize=(7.5, 4.8))
 figH, axH = plt.subplots(figsize=(7.5, 4.8))
-colors = plt.rcParams['axes.prop_cycle'].by_key()['color']
 for gi, g in enumerate(groups):
-    col = colors[gi % len(colors)]
+    col = colors_of(gi)
     cs = sorted([c for c in cases.values() if c['group'] == g], key=lambda c: c['seed'])
     # ---------------------------------------------------------------- stress
     st = [c for c in cs if c['stress'] is not None]
@@ -154,7 +210,8 @@ for gi, g in enumerate(groups):
     sel = [r for r in rows if r[1] == g]
     arr = lambda j: np.array([r[j] for r in sel], dtype=float)
     grows.append([g, len(sel), peakm, thm, np.nanmean(arr(3)), rms_spread(arr(3)[~np.isnan(arr(3))]) if np.any(~np.isnan(arr(3))) else float('nan'),
-                  np.nanmean(arr(4)), np.nanmean(arr(5)), np.nanmean(arr(6)), hm_end, hs_end, np.nanmean(arr(15)), np.nanmean(arr(16))])
+                  np.nanmean(arr(4)), np.nanmean(arr(5)), np.nanmean(arr(6)), sheared_mu.get(g, float('nan')),
+                  hm_end, hs_end, np.nanmean(arr(15)), np.nanmean(arr(16))])
 
 axS.axhline(PAPER_DEM_PEAK, color='k', ls=':', lw=1)
 axS.plot([PAPER_DEM_PEAK_THETA], [PAPER_DEM_PEAK], 'k*', ms=10, label='paper YADE peak (66 at ~30 deg)')
@@ -178,8 +235,8 @@ fig, ax = plt.subplots(2, 1, figsize=(7.5, 6), sharex=True)
 for gi, g in enumerate(groups):
     for c in [c for c in cases.values() if c['group'] == g and c['force'] is not None]:
         f = c['force']
-        ax[0].plot(f['t_s'], f['Fx_per_span_Npm'], color=colors[gi % len(colors)], lw=0.6)
-        ax[1].plot(f['t_s'], f['Fz_per_span_Npm'], color=colors[gi % len(colors)], lw=0.6,
+        ax[0].plot(f['t_s'], f['Fx_per_span_Npm'], color=colors_of(gi), lw=0.6)
+        ax[1].plot(f['t_s'], f['Fz_per_span_Npm'], color=colors_of(gi), lw=0.6,
                    label='%s' % c['name'])
 ax[0].set_ylabel('drag Fx / W [N/m]')
 ax[1].set_ylabel('lift Fz / W [N/m]')
@@ -196,7 +253,7 @@ for gi, g in enumerate(groups):
         p = c['profile']
         if not np.any(p['phi'] > 0):      # domain too short for the |x - x_c| > 2D window
             continue
-        col = colors[gi % len(colors)]
+        col = colors_of(gi)
         ax[0].plot(p['ux_over_u0'], p['z_d'], color=col, lw=0.8)
         ax[1].plot(p['phi'], p['z_d'], color=col, lw=0.8)
         ax[2].plot(p['szz_over_rhogd'], p['z_d'], color=col, lw=0.8, label=c['name'])
@@ -252,7 +309,7 @@ with open(os.path.join(OUT, 'summary.csv'), 'w') as f:
     for r in rows:
         f.write(','.join(str(v) if isinstance(v, str) else '%.5g' % v for v in r) + '\n')
 ghdr = ['group', 'n', 'peak_of_mean', 'theta_of_peak_of_mean', 'mean_of_peaks', 'rms_of_peaks', 'mean_peak_theta',
-        'Fx_per_span', 'Fz_per_span', 'dz_end_mean_d', 'dz_end_rms_d', 'wall_per_sim_s', 'cpu_per_sim_s']
+        'Fx_per_span', 'Fz_per_span', 'mu_sheared', 'dz_end_mean_d', 'dz_end_rms_d', 'wall_per_sim_s', 'cpu_per_sim_s']
 with open(os.path.join(OUT, 'summary.md'), 'w') as f:
     f.write('| ' + ' | '.join(ghdr) + ' |\n|' + '---|' * len(ghdr) + '\n')
     for r in grows:
