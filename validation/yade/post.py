@@ -69,7 +69,7 @@ for dd in sorted(glob.glob(os.path.join(RES, '*', ''))):
         if os.path.exists(os.path.join(dd, 'phase_freed_done.json')) else None
     c['force'] = read_csv(os.path.join(dd, 'force_fixed.csv'))
     c['profile'] = read_csv(os.path.join(dd, 'profile_fixed.csv'))
-    c['fields'] = os.path.join(dd, 'fields_fixed.csv') if os.path.exists(os.path.join(dd, 'fields_fixed.csv')) else None
+    c['fields'] = read_csv(os.path.join(dd, 'fields_fixed.csv'))
     for k, f in (('sumfix', 'summary_fixed.json'), ('pfix', 'params_fixed.json'), ('pfree', 'params_freed.json')):
         p = os.path.join(dd, f)
         c[k] = json.load(open(p)) if os.path.exists(p) else None
@@ -112,24 +112,22 @@ def rebin(th, s, n):
 sheared_mu = {}
 figM, axM = plt.subplots(figsize=(6.5, 4.5))
 for gi, g in enumerate(groups):
-    fl = [c for c in cases.values() if c['group'] == g and c['fields'] and c['pfix']]
+    fl = [c for c in cases.values() if c['group'] == g and c['fields'] is not None and c['pfix']]
     if not fl:
         continue
     MU, II = [], []
     for c in fl:
         prm = c['pfix']['params']
-        mu, I, phi = effective_friction(np.genfromtxt(c['fields'], delimiter=',', names=True),
-                                        prm['d'], prm['u0'], prm['g'])
+        mu, I, phi = effective_friction(c['fields'], prm['d'], prm['u0'], prm['g'])
         dense = phi > DENSE_PHI
         MU.append(mu[dense])
         II.append(I[dense])
     MU, II = np.concatenate(MU), np.concatenate(II)
     sheared_mu[g] = float(np.median(MU[II >= SHEARED_I]))
-    fr = friction_by_inertial_number(MU, II, I_EDGES)
+    fr = np.array(friction_by_inertial_number(MU, II, I_EDGES))
     np.savetxt(os.path.join(OUT, 'friction_%s.csv' % g),
-               np.c_[np.array(fr), mu_of_I(np.array(fr)[:, 3])], delimiter=',', comments='', fmt='%.5g',
+               np.c_[fr, mu_of_I(fr[:, 3])], delimiter=',', comments='', fmt='%.5g',
                header='I_low,I_high,cells,I_median,mu_median,mu_q25,mu_q75,mu_of_I_continuum')
-    fr = np.array(fr)
     axM.errorbar(fr[:, 3], fr[:, 4], yerr=[fr[:, 4] - fr[:, 5], fr[:, 6] - fr[:, 4]], marker='o', capsize=3,
                  color=colors_of(gi), label='%s, %d seeds (median over I > %g: %.3f)'
                  % (g, len(fl), SHEARED_I, sheared_mu[g]))
@@ -269,10 +267,9 @@ fig.savefig(os.path.join(OUT, 'fig_profile.png'), dpi=130)
 
 # ------------------------------------------------------------------------ fields (seed average)
 for g in groups:
-    fl = [c['fields'] for c in cases.values() if c['group'] == g and c['fields']]
-    if not fl:
+    A = [c['fields'] for c in cases.values() if c['group'] == g and c['fields'] is not None]
+    if not A:
         continue
-    A = [np.genfromtxt(f, delimiter=',', names=True) for f in fl]
     x, z = A[0]['x_rel_d'], A[0]['z_d']
     xs, zs = np.unique(x), np.unique(z)
     sh = (len(xs), len(zs))
