@@ -1,7 +1,11 @@
 """Numbers read from the logs of a tutorial case run by meshStudy,
 lengthStudy and nuMaxStudy: the cell count (checkMesh) and the solver's CPU
-time (its last ExecutionTime, summed over the logs of restarts,
-log.overSedDyMFoam.<n>)."""
+time (ExecutionTime, summed over the logs of restarts,
+log.overSedDyMFoam.<n>). A restart goes back to the last written time, so
+of each log but the last only the CPU up to the start of the next one
+counts (the steps it redoes are paid once); a piece run in parallel counts
+every rank: its ExecutionTime is the master's CPU and each of the nProcs
+ranks of the log header runs as long."""
 
 import re
 
@@ -17,6 +21,36 @@ def cells(case):
     return int(last_float(case / "log.checkMesh", r"\n\s*cells:\s+(\d+)"))
 
 
-def solver_cpu(case):
-    logs = [case / "log.overSedDyMFoam"] + sorted(case.glob("log.overSedDyMFoam.*"))
-    return sum(last_float(log, r"ExecutionTime = ([0-9.eE+-]+) s") for log in logs)
+def ranks(log):
+    """nProcs of the log's header, 1 for a serial log without it."""
+    n = last_float(log, r"\nnProcs\s*:\s*(\d+)")
+    return 1 if n != n else int(n)
+
+
+def steps(log):
+    """(time, deltaT, ExecutionTime) of every time step of a solver log."""
+    text = log.read_text() if log.is_file() else ""
+    return [(float(t), float(dt or 0), float(cpu)) for dt, t, cpu in re.findall(
+        r"\n(?:deltaT = (\S+)\n)?Time = (\S+)\n.*?\nExecutionTime = (\S+) s",
+        text, re.S)]
+
+
+def solver_cpu(case, until=float("inf")):
+    """CPU seconds the solver spent on the case up to simulated time until
+    (all of it by default): the CPU of a run still going matches the time of
+    its last post-processed height, whatever the log reached since."""
+    logs = [case / "log.overSedDyMFoam"] + sorted(
+        (p for p in case.glob("log.overSedDyMFoam.*") if p.suffix[1:].isdigit()),
+        key=lambda p: int(p.suffix[1:]))
+    pieces = [(log, steps(log)) for log in logs]
+    pieces = [(log, history) for log, history in pieces if history]
+    total = 0.0
+    for k, (log, history) in enumerate(pieces):
+        end = until
+        if k + 1 < len(pieces):
+            t, dt, _ = pieces[k + 1][1][0]
+            end = min(end, t - dt)
+        done = [s for s in history if s[0] <= end * (1 + 1e-9)]
+        if done:
+            total += ranks(log) * done[-1][2]
+    return total

@@ -8,7 +8,8 @@ Groups the cases by everything but the seed (e.g. L20_W7, L40_W7) and writes, in
   stress_theta_<group>.csv   mean and RMS spread over seeds of sigma_N/(rho g d) and sigma_T, per seed columns
   height_<group>.csv         cylinder height (dz/d) vs time: mean, RMS spread, per seed
   summary.csv / summary.md   per case and per group: peak sigma_N and its angle, mean forces, final height,
-                             cost (wall/cpu s per simulated s)
+                             cost (wall/cpu s per simulated s), and of the freed cylinder after the release
+                             transient (t >= FREED_SETTLE_S) its mean rise velocity and drag
   friction_<group>.csv       effective friction mu = tau/p of the dense (phi > 0.5) cells of the fixed-cylinder
                              fields in bins of the inertial number I (all seeds pooled: median, quartiles), with
                              the continuum's mu(I) of Table 3 (mu_s 0.4, mu_2 0.7, I_0 0.3) at the median I
@@ -38,6 +39,7 @@ PAPER_DEM_PEAK_THETA = 30.0
 DENSE_PHI = 0.5           # cells of the packing, not of the gap under the lid or the cylinder's surroundings
 SHEARED_I = 1e-3          # I above which a cell flows (below: the plug, tau/p under the yield value)
 I_EDGES = [0, 1e-3, 3e-3, 1e-2, 3e-2, 1]
+FREED_SETTLE_S = 0.5      # release transient of the freed cylinder, left out of its steady rise and drag
 
 
 def read_csv(path):
@@ -189,6 +191,10 @@ for gi, g in enumerate(groups):
         axH.fill_between(tg, zm - zs, zm + zs, color=col, alpha=0.15)
     # ---------------------------------------------------------------- per case rows
     for c in cs:
+        h = c['height']
+        steady = h['t_s'] >= FREED_SETTLE_S if h is not None else None
+        vz_steady = float(np.mean(h['vz_cyl_mps'][steady])) if h is not None and steady.any() else float('nan')
+        fx_steady = float(np.mean(h['Fx_per_span_Npm'][steady])) if h is not None and steady.any() else float('nan')
         sf = c['sumfix'] or {}
         tm = c['timing']
         simall = sum(v['sim'] for v in tm.values())
@@ -204,12 +210,13 @@ for gi, g in enumerate(groups):
                      c['height']['t_s'][-1] if c['height'] is not None else float('nan'),
                      wall, cpu, simall,
                      sum(v['wall'] for v in flow) / fsim if fsim else float('nan'),
-                     sum(v['cpu'] for v in flow) / fsim if fsim else float('nan')])
+                     sum(v['cpu'] for v in flow) / fsim if fsim else float('nan'),
+                     vz_steady, fx_steady])
     sel = [r for r in rows if r[1] == g]
     arr = lambda j: np.array([r[j] for r in sel], dtype=float)
     grows.append([g, len(sel), peakm, thm, np.nanmean(arr(3)), rms_spread(arr(3)[~np.isnan(arr(3))]) if np.any(~np.isnan(arr(3))) else float('nan'),
                   np.nanmean(arr(4)), np.nanmean(arr(5)), np.nanmean(arr(6)), sheared_mu.get(g, float('nan')),
-                  hm_end, hs_end, np.nanmean(arr(15)), np.nanmean(arr(16))])
+                  hm_end, hs_end, np.nanmean(arr(15)), np.nanmean(arr(16)), np.nanmean(arr(17)), np.nanmean(arr(18))])
 
 axS.axhline(PAPER_DEM_PEAK, color='k', ls=':', lw=1)
 axS.plot([PAPER_DEM_PEAK_THETA], [PAPER_DEM_PEAK], 'k*', ms=10, label='paper YADE peak (66 at ~30 deg)')
@@ -300,13 +307,14 @@ for g in groups:
 # ------------------------------------------------------------------------ tables
 hdr = ['case', 'group', 'seed', 'peak_sigmaN', 'peak_theta_deg', 'Fx_per_span_Npm', 'Fz_per_span_Npm', 't_avg_s',
        'phi_bulk', 'rho_cyl', 'dz_end_d', 't_freed_s', 'wall_s_total', 'cpu_s_total', 'sim_s_total',
-       'wall_per_sim_s_flow', 'cpu_per_sim_s_flow']
+       'wall_per_sim_s_flow', 'cpu_per_sim_s_flow', 'vz_freed_steady_mps', 'Fx_freed_steady_per_span_Npm']
 with open(os.path.join(OUT, 'summary.csv'), 'w') as f:
     f.write(','.join(hdr) + '\n')
     for r in rows:
         f.write(','.join(str(v) if isinstance(v, str) else '%.5g' % v for v in r) + '\n')
 ghdr = ['group', 'n', 'peak_of_mean', 'theta_of_peak_of_mean', 'mean_of_peaks', 'rms_of_peaks', 'mean_peak_theta',
-        'Fx_per_span', 'Fz_per_span', 'mu_sheared', 'dz_end_mean_d', 'dz_end_rms_d', 'wall_per_sim_s', 'cpu_per_sim_s']
+        'Fx_per_span', 'Fz_per_span', 'mu_sheared', 'dz_end_mean_d', 'dz_end_rms_d', 'wall_per_sim_s', 'cpu_per_sim_s',
+        'vz_freed_steady', 'Fx_freed_steady']
 with open(os.path.join(OUT, 'summary.md'), 'w') as f:
     f.write('| ' + ' | '.join(ghdr) + ' |\n|' + '---|' * len(ghdr) + '\n')
     for r in grows:
