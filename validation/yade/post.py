@@ -192,9 +192,9 @@ for gi, g in enumerate(groups):
     # ---------------------------------------------------------------- per case rows
     for c in cs:
         h = c['height']
-        steady = h['t_s'] >= FREED_SETTLE_S if h is not None else None
-        vz_steady = float(np.mean(h['vz_cyl_mps'][steady])) if h is not None and steady.any() else float('nan')
-        fx_steady = float(np.mean(h['Fx_per_span_Npm'][steady])) if h is not None and steady.any() else float('nan')
+        steady = h['t_s'] >= FREED_SETTLE_S if h is not None else np.zeros(0, bool)
+        vz_steady, fx_steady = ([float(np.mean(h[k][steady])) for k in ('vz_cyl_mps', 'Fx_per_span_Npm')]
+                                if steady.any() else [float('nan')] * 2)
         sf = c['sumfix'] or {}
         tm = c['timing']
         simall = sum(v['sim'] for v in tm.values())
