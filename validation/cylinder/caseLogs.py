@@ -21,18 +21,15 @@ def cells(case):
     return int(last_float(case / "log.checkMesh", r"\n\s*cells:\s+(\d+)"))
 
 
-def ranks(log):
-    """nProcs of the log's header, 1 for a serial log without it."""
-    n = last_float(log, r"\nnProcs\s*:\s*(\d+)")
-    return 1 if n != n else int(n)
-
-
-def steps(log):
-    """(time, deltaT, ExecutionTime) of every time step of a solver log."""
+def piece(log):
+    """(ranks, steps) of one solver log, read once: nProcs of its header (1
+    without one) and (time, deltaT, ExecutionTime) of every time step."""
     text = log.read_text() if log.is_file() else ""
-    return [(float(t), float(dt or 0), float(cpu)) for dt, t, cpu in re.findall(
+    n_procs = re.search(r"\nnProcs\s*:\s*(\d+)", text)
+    steps = [(float(t), float(dt or 0), float(cpu)) for dt, t, cpu in re.findall(
         r"\n(?:deltaT = (\S+)\n)?Time = (\S+)\n.*?\nExecutionTime = (\S+) s",
         text, re.S)]
+    return (int(n_procs.group(1)) if n_procs else 1), steps
 
 
 def solver_cpu(case, until=float("inf")):
@@ -42,15 +39,14 @@ def solver_cpu(case, until=float("inf")):
     logs = [case / "log.overSedDyMFoam"] + sorted(
         (p for p in case.glob("log.overSedDyMFoam.*") if p.suffix[1:].isdigit()),
         key=lambda p: int(p.suffix[1:]))
-    pieces = [(log, steps(log)) for log in logs]
-    pieces = [(log, history) for log, history in pieces if history]
+    pieces = [pc for pc in map(piece, logs) if pc[1]]
     total = 0.0
-    for k, (log, history) in enumerate(pieces):
+    for k, (n_ranks, history) in enumerate(pieces):
         end = until
         if k + 1 < len(pieces):
             t, dt, _ = pieces[k + 1][1][0]
             end = min(end, t - dt)
         done = [s for s in history if s[0] <= end * (1 + 1e-9)]
         if done:
-            total += ranks(log) * done[-1][2]
+            total += n_ranks * done[-1][2]
     return total
