@@ -7,7 +7,9 @@ Groups the cases by everything but the seed (e.g. L20_W7, L40_W7) and writes, in
 <resultsDir>/summary/:
   stress_theta_<group>.csv   mean and RMS spread over seeds of sigma_N/(rho g d) and sigma_T, per seed columns
   height_<group>.csv         cylinder height (dz/d) vs time: mean, RMS spread, per seed
-  summary.csv / summary.md   per case and per group: peak sigma_N and its angle, mean forces, final height,
+  summary.csv / summary.md   per case and per group (n packings with a finished fixed phase, n_freed of them
+                             with a finished freed phase, which alone enter the height statistics):
+                             peak sigma_N and its angle, mean forces, final height,
                              cost (wall/cpu s per simulated s), and of the freed cylinder after the release
                              transient (t >= FREED_SETTLE_S) its mean rise velocity and drag
   friction_<group>.csv       effective friction mu = tau/p of the dense (phi > 0.5) cells of the fixed-cylinder
@@ -214,7 +216,7 @@ for gi, g in enumerate(groups):
                      vz_steady, fx_steady])
     sel = [r for r in rows if r[1] == g]
     arr = lambda j: np.array([r[j] for r in sel], dtype=float)
-    grows.append([g, len(sel), peakm, thm, np.nanmean(arr(3)), rms_spread(arr(3)[~np.isnan(arr(3))]) if np.any(~np.isnan(arr(3))) else float('nan'),
+    grows.append([g, len(sel), len(hs), peakm, thm, np.nanmean(arr(3)), rms_spread(arr(3)[~np.isnan(arr(3))]) if np.any(~np.isnan(arr(3))) else float('nan'),
                   np.nanmean(arr(4)), np.nanmean(arr(5)), np.nanmean(arr(6)), sheared_mu.get(g, float('nan')),
                   hm_end, hs_end, np.nanmean(arr(15)), np.nanmean(arr(16)), np.nanmean(arr(17)), np.nanmean(arr(18))])
 
@@ -312,7 +314,7 @@ with open(os.path.join(OUT, 'summary.csv'), 'w') as f:
     f.write(','.join(hdr) + '\n')
     for r in rows:
         f.write(','.join(str(v) if isinstance(v, str) else '%.5g' % v for v in r) + '\n')
-ghdr = ['group', 'n', 'peak_of_mean', 'theta_of_peak_of_mean', 'mean_of_peaks', 'rms_of_peaks', 'mean_peak_theta',
+ghdr = ['group', 'n', 'n_freed', 'peak_of_mean', 'theta_of_peak_of_mean', 'mean_of_peaks', 'rms_of_peaks', 'mean_peak_theta',
         'Fx_per_span', 'Fz_per_span', 'mu_sheared', 'dz_end_mean_d', 'dz_end_rms_d', 'wall_per_sim_s', 'cpu_per_sim_s',
         'vz_freed_steady', 'Fx_freed_steady']
 with open(os.path.join(OUT, 'summary.md'), 'w') as f:

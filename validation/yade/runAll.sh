@@ -10,6 +10,7 @@
 #   SEEDS   random packings                        ["1 2 3 4"]
 #   EXTRA   extra key=value for cylflow.py          [""]   e.g. EXTRA="tFreed=8 rhoCyl=2500 tag=rho2500"
 #   YADE    YADE executable                         [yade]
+#   THREADS YADE threads (-j): 1 is bit-for-bit repeatable, 2 uses both cores of this machine [1]
 #   OUTDIR  where results/ and states/ are written  [this directory]
 # Re-running the same command continues where it stopped: finished phases are skipped and an
 # interrupted phase restarts from its last checkpoint (states/<case>/<phase>_ckpt.yade.gz).
@@ -19,6 +20,7 @@ LS=${LS:-"20 40"}
 SEEDS=${SEEDS:-"1 2 3 4"}
 EXTRA=${EXTRA:-""}
 YADE=${YADE:-yade}
+THREADS=${THREADS:-1}
 OUTDIR=${OUTDIR:-$HERE}
 RES="$OUTDIR/results"
 mkdir -p "$RES/logs"
@@ -30,15 +32,15 @@ if ! flock -n 9; then
     echo "another runAll.sh is running (lock $HERE/.runAll.lock)"; exit 1
 fi
 
-echo "$(date '+%F %T') runAll start: LS='$LS' SEEDS='$SEEDS' EXTRA='$EXTRA' host=$(hostname) nproc=$(nproc)" | tee -a "$LOG"
+echo "$(date '+%F %T') runAll start: LS='$LS' SEEDS='$SEEDS' EXTRA='$EXTRA' THREADS=$THREADS host=$(hostname) nproc=$(nproc)" | tee -a "$LOG"
 for L in $LS; do
     for s in $SEEDS; do
         out="$RES/logs/L${L}_s${s}${EXTRA:+_$(echo "$EXTRA" | tr ' =/' '_-_')}.out"
         for attempt in 1 2; do
             t0=$(date +%s)
-            echo "$(date '+%F %T') start L=$L seed=$s attempt=$attempt: $YADE -j1 -n -x cylflow.py phase=all seed=$s L=$L $EXTRA" | tee -a "$LOG"
+            echo "$(date '+%F %T') start L=$L seed=$s attempt=$attempt: $YADE -j$THREADS -n -x cylflow.py phase=all seed=$s L=$L $EXTRA" | tee -a "$LOG"
             # shellcheck disable=SC2086
-            ( cd "$HERE" && nice -n 19 "$YADE" -j1 -n -x cylflow.py phase=all seed="$s" L="$L" outDir="$OUTDIR" $EXTRA ) >> "$out" 2>&1
+            ( cd "$HERE" && nice -n 19 "$YADE" -j"$THREADS" -n -x cylflow.py phase=all seed="$s" L="$L" outDir="$OUTDIR" $EXTRA ) >> "$out" 2>&1
             rc=$?
             t1=$(date +%s)
             echo "$(date '+%F %T') end   L=$L seed=$s rc=$rc wall=$((t1 - t0)) s (log $out)" | tee -a "$LOG"
