@@ -157,9 +157,9 @@ MISTAKES = [
      ["ppProperties", "'eta0'", "eta0 > 0"]),
     # granularRheologyProperties
     ("unknown FrictionModel", "rheology",
-     replace(RHEOLOGY, "FrictionModel       MuI;", "FrictionModel Coulomb;"),
-     ["granularRheologyProperties", "FrictionModel", "Coulomb", "MuIv",
-      "none"]),
+     replace(RHEOLOGY, "FrictionModel       MuI;", "FrictionModel Coulom;"),
+     ["granularRheologyProperties", "FrictionModel", "Coulom", "Coulomb",
+      "MuIv", "none"]),
     ("unknown PPressureModel", "rheology",
      replace(RHEOLOGY, "PPressureModel      MuIPPressure;",
              "PPressureModel MuIPressure;"),

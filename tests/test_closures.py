@@ -89,15 +89,21 @@ Dsmall {DSMALL};
 """)
 
 
-def closure_table(tmp_path, drag, friction, ppressure, viscosity):
+def write_states(case):
+    """system/closureStates: all states() to full precision."""
     alpha, ur, mags, ps = states()
-    case = copy_case("closureTable", tmp_path)
-    write_case(case, drag, friction, ppressure, viscosity, len(alpha))
     def fmt(values):
         return "(" + " ".join(repr(float(v)) for v in values) + ")"
     write_dict(case / "system/closureStates", "closureStates",
                f"alpha {fmt(alpha)};\nmagUr {fmt(ur)};\nmagS {fmt(mags)};\n"
                f"pS {fmt(ps)};")
+
+
+def closure_table(tmp_path, drag, friction, ppressure, viscosity):
+    alpha = states()[0]
+    case = copy_case("closureTable", tmp_path)
+    write_case(case, drag, friction, ppressure, viscosity, len(alpha))
+    write_states(case)
     run("blockMesh", case, log="log.blockMesh")
     out = run("sedClosureTable", case, log="log.sedClosureTable").stdout
     header = next(l for l in out.splitlines() if l.startswith("# closureTable"))

@@ -17,6 +17,8 @@ License
 #include "Switch.H"
 #include "OStringStream.H"
 #include "FlatOutput.H"
+#include "ITstream.H"
+#include "SubList.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -43,12 +45,49 @@ Foam::string entryText(const Foam::entry& e)
 }
 
 
-// Mandatory single number; anything else is reported with validRange
+// The dimensioned form of an entry (value replaced by <value>)
+Foam::string dimensionedForm
+(
+    const Foam::word& key,
+    const Foam::dimensionSet& dims
+)
+{
+    Foam::OStringStream os;
+    os  << "'" << key << " <value>;' or '" << key << " " << key << " "
+        << dims << " <value>;'";
+    return os.str();
+}
+
+
+// FatalIOError: the dimensions given for key are not the expected ones
+void badDimensions
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const Foam::dimensionSet& given,
+    const Foam::dimensionSet& expected
+)
+{
+    using namespace Foam;
+
+    FatalIOErrorInFunction(dict)
+        << "Wrong dimensions for keyword '" << key << "' in " << dict.name()
+        << nl
+        << "    given:    " << given << nl
+        << "    expected: " << expected << nl
+        << exit(FatalIOError);
+}
+
+
+// Mandatory number: 'value', or with dims also '[dims] value' and
+// 'name [dims] value' (the dimensions checked against dims, their
+// multiplier applied); anything else is reported with validRange
 Foam::scalar readNumber
 (
     const Foam::dictionary& dict,
     const Foam::word& key,
-    const Foam::string& validRange
+    const Foam::string& validRange,
+    const Foam::dimensionSet* dims
 )
 {
     using namespace Foam;
@@ -56,6 +95,7 @@ Foam::scalar readNumber
     sediment::requireEntry(dict, key, validRange);
 
     const entry& e = *dict.findEntry(key, keyType::REGEX);
+    bool bracketed = false;
     if (e.isStream())
     {
         const ITstream& is = e.stream();
@@ -63,10 +103,121 @@ Foam::scalar readNumber
         {
             return is[0].number();
         }
+
+        const label first = (is.size() && is[0].isWord()) ? 1 : 0;
+        bracketed = is.size() >= first + 3 && is[first] == token::BEGIN_SQR;
+
+        if (dims && bracketed && is.last().isNumber())
+        {
+            ITstream dimStream
+            (
+                is.name(),
+                SubList<token>(is, is.size() - 1 - first, first)
+            );
+            dimensionSet given(dimless);
+            scalar multiplier = 1;
+            given.read(dimStream, multiplier);
+
+            if (dimStream.nRemainingTokens())
+            {
+                sediment::badValue
+                (
+                    dict,
+                    key,
+                    entryText(e),
+                    validRange + " (a number), as "
+                  + dimensionedForm(key, *dims)
+                );
+            }
+
+            if (given != *dims)
+            {
+                badDimensions(dict, key, given, *dims);
+            }
+            return multiplier*is.last().number();
+        }
+    }
+
+    if (dims)
+    {
+        sediment::badValue
+        (
+            dict,
+            key,
+            entryText(e),
+            validRange + " (a number), as " + dimensionedForm(key, *dims)
+        );
+    }
+    else if (bracketed)
+    {
+        sediment::badValue
+        (
+            dict,
+            key,
+            entryText(e),
+            validRange + " (a plain number: this keyword is not read in"
+            " the dimensioned form)"
+        );
     }
 
     sediment::badValue(dict, key, entryText(e), validRange + " (a number)");
     return 0;
+}
+
+
+Foam::scalar positive
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const Foam::dimensionSet* dims
+)
+{
+    const Foam::string valid(key + " > 0");
+    const Foam::scalar value = readNumber(dict, key, valid, dims);
+    if (!(value > 0))
+    {
+        Foam::sediment::badValue(dict, key, value, valid);
+    }
+    return value;
+}
+
+
+Foam::scalar nonNegative
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const Foam::dimensionSet* dims
+)
+{
+    const Foam::string valid(key + " >= 0");
+    const Foam::scalar value = readNumber(dict, key, valid, dims);
+    if (!(value >= 0))
+    {
+        Foam::sediment::badValue(dict, key, value, valid);
+    }
+    return value;
+}
+
+
+Foam::scalar inOpenRange
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const Foam::dimensionSet* dims,
+    Foam::scalar lower,
+    Foam::scalar upper
+)
+{
+    const Foam::string valid
+    (
+        Foam::name(lower) + " < " + key + " < " + Foam::name(upper)
+    );
+    const Foam::scalar value = readNumber(dict, key, valid, dims);
+    if (!(value > lower && value < upper))
+    {
+        Foam::sediment::badValue(dict, key, value, valid);
+    }
+    return value;
 }
 
 } // End anonymous namespace
@@ -155,12 +306,7 @@ Foam::scalar Foam::sediment::readPositive
     const word& key
 )
 {
-    const scalar value = readNumber(dict, key, key + " > 0");
-    if (!(value > 0))
-    {
-        badValue(dict, key, value, key + " > 0");
-    }
-    return value;
+    return positive(dict, key, nullptr);
 }
 
 
@@ -171,7 +317,30 @@ Foam::scalar Foam::sediment::readPositive
     scalar deflt
 )
 {
-    return dict.found(key) ? readPositive(dict, key) : deflt;
+    return dict.found(key) ? positive(dict, key, nullptr) : deflt;
+}
+
+
+Foam::scalar Foam::sediment::readPositive
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims
+)
+{
+    return positive(dict, key, &dims);
+}
+
+
+Foam::scalar Foam::sediment::readPositive
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    scalar deflt
+)
+{
+    return dict.found(key) ? positive(dict, key, &dims) : deflt;
 }
 
 
@@ -181,12 +350,7 @@ Foam::scalar Foam::sediment::readNonNegative
     const word& key
 )
 {
-    const scalar value = readNumber(dict, key, key + " >= 0");
-    if (!(value >= 0))
-    {
-        badValue(dict, key, value, key + " >= 0");
-    }
-    return value;
+    return nonNegative(dict, key, nullptr);
 }
 
 
@@ -197,7 +361,30 @@ Foam::scalar Foam::sediment::readNonNegative
     scalar deflt
 )
 {
-    return dict.found(key) ? readNonNegative(dict, key) : deflt;
+    return dict.found(key) ? nonNegative(dict, key, nullptr) : deflt;
+}
+
+
+Foam::scalar Foam::sediment::readNonNegative
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims
+)
+{
+    return nonNegative(dict, key, &dims);
+}
+
+
+Foam::scalar Foam::sediment::readNonNegative
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    scalar deflt
+)
+{
+    return dict.found(key) ? nonNegative(dict, key, &dims) : deflt;
 }
 
 
@@ -209,16 +396,7 @@ Foam::scalar Foam::sediment::readInOpenRange
     scalar upper
 )
 {
-    const string validRange
-    (
-        Foam::name(lower) + " < " + key + " < " + Foam::name(upper)
-    );
-    const scalar value = readNumber(dict, key, validRange);
-    if (!(value > lower && value < upper))
-    {
-        badValue(dict, key, value, validRange);
-    }
-    return value;
+    return inOpenRange(dict, key, nullptr, lower, upper);
 }
 
 
@@ -231,7 +409,55 @@ Foam::scalar Foam::sediment::readInOpenRange
     scalar deflt
 )
 {
-    return dict.found(key) ? readInOpenRange(dict, key, lower, upper) : deflt;
+    return
+        dict.found(key)
+      ? inOpenRange(dict, key, nullptr, lower, upper)
+      : deflt;
+}
+
+
+Foam::scalar Foam::sediment::readInOpenRange
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    scalar lower,
+    scalar upper
+)
+{
+    return inOpenRange(dict, key, &dims, lower, upper);
+}
+
+
+Foam::scalar Foam::sediment::readInOpenRange
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    scalar lower,
+    scalar upper,
+    scalar deflt
+)
+{
+    return
+        dict.found(key)
+      ? inOpenRange(dict, key, &dims, lower, upper)
+      : deflt;
+}
+
+
+Foam::scalar Foam::sediment::readValue
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    scalar deflt
+)
+{
+    return
+        dict.found(key)
+      ? readNumber(dict, key, key + ": any value", &dims)
+      : deflt;
 }
 
 

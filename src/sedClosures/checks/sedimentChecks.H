@@ -18,6 +18,19 @@ Description
     keyword shows up there); a value that is not a number is reported with
     the valid range as well.
 
+    The readers that take a dimensionSet also accept sedFoam's dimensioned
+    forms, as dimensionedScalar reads them:
+    \verbatim
+        rho     2650;                       // plain number
+        rho     [1 -3 0 0 0 0 0] 2650;      // dimensions
+        rho     rho [1 -3 0 0 0] 2650;      // name and dimensions
+    \endverbatim
+    The name is free, the dimension set (5 or 7 exponents, or units such
+    as [kg/m^3], whose multiplier is applied) must equal the expected one:
+    otherwise a FatalIOError names the file, the keyword, the given and
+    the expected dimensions.  The readers without a dimensionSet accept a
+    plain number only.
+
 SourceFiles
     sedimentChecks.C
 
@@ -27,6 +40,7 @@ SourceFiles
 #define sedimentChecks_H
 
 #include "dictionary.H"
+#include "dimensionSet.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -75,6 +89,70 @@ scalar readInOpenRange
     const word& key,
     scalar lower,
     scalar upper,
+    scalar deflt
+);
+
+//- Mandatory entry of dimensions dims, must be > 0
+scalar readPositive
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims
+);
+
+//- Optional entry of dimensions dims, must be > 0 when present
+scalar readPositive
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    scalar deflt
+);
+
+//- Mandatory entry of dimensions dims, must be >= 0
+scalar readNonNegative
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims
+);
+
+//- Optional entry of dimensions dims, must be >= 0 when present
+scalar readNonNegative
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    scalar deflt
+);
+
+//- Mandatory entry of dimensions dims, in the open interval (lower, upper)
+scalar readInOpenRange
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    scalar lower,
+    scalar upper
+);
+
+//- Optional entry of dimensions dims, in the open interval (lower, upper)
+scalar readInOpenRange
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    scalar lower,
+    scalar upper,
+    scalar deflt
+);
+
+//- Optional entry of dimensions dims, any value
+scalar readValue
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
     scalar deflt
 );
 

@@ -14,7 +14,9 @@ Description
     Run-time selection helper shared by the closure families: reads the
     model name under a keyword and returns the constructor from the table,
     or a FatalIOError naming the file, the keyword and the valid models
-    (also when the keyword is missing).
+    (also when the keyword is missing).  A name of the optional table
+    sedFoamModels (sedFoam's models that this solver does not have) is
+    reported as such, with the nearest model of this solver.
 
 \*---------------------------------------------------------------------------*/
 
@@ -25,6 +27,7 @@ Description
 #include "error.H"
 #include "OStringStream.H"
 #include "FlatOutput.H"
+#include "HashTable.H"
 #include "sedimentChecks.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -39,7 +42,8 @@ typename ConstructorTable::mapped_type selectConstructor
 (
     const dictionary& dict,
     const word& key,
-    const ConstructorTable& table
+    const ConstructorTable& table,
+    const HashTable<word>& sedFoamModels = HashTable<word>()
 )
 {
     if (!dict.found(key))
@@ -54,6 +58,16 @@ typename ConstructorTable::mapped_type selectConstructor
     Info<< "    " << key << ": " << modelType << endl;
 
     auto cstrIter = table.cfind(modelType);
+
+    if (!cstrIter.found() && sedFoamModels.found(modelType))
+    {
+        FatalIOErrorInFunction(dict)
+            << key << " " << modelType << " in " << dict.name()
+            << " is a sedFoam model that overSedDyMFoam does not have" << nl
+            << "    nearest valid model: " << sedFoamModels[modelType] << nl
+            << "    valid models: " << flatOutput(table.sortedToc()) << nl
+            << exit(FatalIOError);
+    }
 
     if (!cstrIter.found())
     {

@@ -29,7 +29,7 @@ Foam::sediment::granularRheology::granularRheology
 :
     on_(readSwitch(dict, "granularRheology")),
     dilatancy_(on_ && dict.lookupOrDefault<bool>("granularDilatancy", false)),
-    relaxPa_(dilatancy_ ? readPositive(dict, "relaxPa", 1) : 1)
+    relaxPa_(dilatancy_ ? readPositive(dict, "relaxPa", dimless, 1) : 1)
 {
     Info<< "Granular rheology (" << dict.name() << ")" << nl
         << "    granularRheology: " << (on_ ? "on" : "off") << endl;

@@ -33,14 +33,14 @@ Foam::sediment::phase::phase
 {
     const dictionary& dict = transportProperties.subDict("phase" + name);
 
-    rho_.value() = readPositive(dict, "rho");
+    rho_.value() = readPositive(dict, "rho", dimDensity);
     nu_.value() =
         allowZeroViscosity
-      ? readNonNegative(dict, "nu")
-      : readPositive(dict, "nu");
-    d_.value() = readPositive(dict, "d");
-    sF_ = readPositive(dict, "sF", 1.0);
-    hExp_ = dict.lookupOrDefault<scalar>("hExp", 2.65);
+      ? readNonNegative(dict, "nu", dimViscosity)
+      : readPositive(dict, "nu", dimViscosity);
+    d_.value() = readPositive(dict, "d", dimLength);
+    sF_ = readPositive(dict, "sF", dimless, 1.0);
+    hExp_ = readValue(dict, "hExp", dimless, 2.65);
 }
 
 

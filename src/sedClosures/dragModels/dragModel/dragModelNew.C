@@ -25,7 +25,26 @@ Foam::autoPtr<Foam::sediment::dragModel> Foam::sediment::dragModel::New
     const phase& continuous
 )
 {
-    return selectConstructor(dict, modelKey, *dictionaryConstructorTablePtr_)
+    // sedFoam's drag models: the nearest of this solver
+    const HashTable<word> sedFoamModels
+    ({
+        {"Beetstra", "GidaspowSchillerNaumann"},
+        {"DallaValle", "GidaspowSchillerNaumann"},
+        {"Engelund", "GidaspowSchillerNaumann"},
+        {"Gibilaro", "GidaspowSchillerNaumann"},
+        {"GidaspowErgunWenYu", "Ergun"},
+        {"SchillerNaumann", "GidaspowSchillerNaumann"},
+        {"SyamlalOBrien", "GidaspowSchillerNaumann"},
+        {"WenYu", "GidaspowSchillerNaumann"}
+    });
+
+    return selectConstructor
+    (
+        dict,
+        modelKey,
+        *dictionaryConstructorTablePtr_,
+        sedFoamModels
+    )
     (
         dict,
         dispersed,

@@ -41,7 +41,7 @@ Foam::sediment::fluidViscosityModels::BoyerEtAl::BoyerEtAl
 )
 :
     fluidViscosityModel(dict, phasea, phaseb),
-    alphaMaxG_(readInOpenRange(dict, "alphaMaxG", 0, 1, 0.625))
+    alphaMaxG_(readInOpenRange(dict, "alphaMaxG", dimless, 0, 1, 0.625))
 {}
 
 

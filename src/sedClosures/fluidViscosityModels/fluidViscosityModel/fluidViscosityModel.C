@@ -54,7 +54,8 @@ Foam::sediment::fluidViscosityModel::New
     (
         dict,
         "FluidViscosityModel",
-        *dictionaryConstructorTablePtr_
+        *dictionaryConstructorTablePtr_,
+        HashTable<word>({{"KriegerDougherty", "BoyerEtAl"}})
     )(dict, phasea, phaseb);
 }
 

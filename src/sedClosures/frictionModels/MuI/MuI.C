@@ -40,7 +40,19 @@ Foam::sediment::frictionModels::MuI::MuI
     const phase& phaseb
 )
 :
-    frictionModel(dict, phasea, phaseb, true, 0.4, 0.7, 0.3)
+    MuI(dict, phasea, phaseb, true)
+{}
+
+
+Foam::sediment::frictionModels::MuI::MuI
+(
+    const dictionary& dict,
+    const phase& phasea,
+    const phase& phaseb,
+    const bool readParameters
+)
+:
+    frictionModel(dict, phasea, phaseb, readParameters, 0.4, 0.7, 0.3)
 {}
 
 

@@ -66,6 +66,20 @@ class MuI
 :
     public frictionModel
 {
+protected:
+
+    // Protected Constructors
+
+        //- Construct, reading the parameters only if readParameters
+        MuI
+        (
+            const dictionary& dict,
+            const phase& phasea,
+            const phase& phaseb,
+            const bool readParameters
+        );
+
+
 public:
 
     //- Runtime type information

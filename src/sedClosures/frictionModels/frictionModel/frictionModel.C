@@ -60,10 +60,10 @@ Foam::sediment::frictionModel::frictionModel
         return;
     }
 
-    mus_ = readNonNegative(dict, "mus", musDefault);
-    mu2_ = readNonNegative(dict, "mu2", mu2Default);
-    I0_ = readPositive(dict, "I0", I0Default);
-    Dsmall_.value() = readPositive(dict, "Dsmall", 1e-6);
+    mus_ = readNonNegative(dict, "mus", dimless, musDefault);
+    mu2_ = readNonNegative(dict, "mu2", dimless, mu2Default);
+    I0_ = readPositive(dict, "I0", dimless, I0Default);
+    Dsmall_.value() = readPositive(dict, "Dsmall", inv(dimTime), 1e-6);
 
     if (mu2_ < mus_)
     {
@@ -89,7 +89,8 @@ Foam::sediment::frictionModel::New
     (
         dict,
         "FrictionModel",
-        *dictionaryConstructorTablePtr_
+        *dictionaryConstructorTablePtr_,
+        HashTable<word>({{"MuIdimLess", "MuI"}, {"MuIvdimLess", "MuIv"}})
     )(dict, phasea, phaseb);
 }
 

@@ -41,8 +41,8 @@ Foam::sediment::pPressureModels::MuIPPressure::MuIPPressure
 )
 :
     pPressureModel(dict, phasea, phaseb),
-    alphaMaxG_(readInOpenRange(dict, "alphaMaxG", 0, 1, 0.625)),
-    Bphi_(readPositive(dict, "Bphi", 0.31))
+    alphaMaxG_(readInOpenRange(dict, "alphaMaxG", dimless, 0, 1, 0.625)),
+    Bphi_(readPositive(dict, "Bphi", dimless, 0.31))
 {}
 
 

@@ -41,7 +41,7 @@ Foam::sediment::pPressureModels::MuIvPPressure::MuIvPPressure
 )
 :
     pPressureModel(dict, phasea, phaseb),
-    alphaMaxG_(readInOpenRange(dict, "alphaMaxG", 0, 1, 0.625))
+    alphaMaxG_(readInOpenRange(dict, "alphaMaxG", dimless, 0, 1, 0.625))
 {}
 
 

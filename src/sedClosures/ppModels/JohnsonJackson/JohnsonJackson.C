@@ -44,11 +44,11 @@ Foam::sediment::ppModels::JohnsonJackson::JohnsonJackson
     ppModel(dict),
     alphaMinFriction_
     (
-        readInOpenRange(dict, "alphaMinFriction", 0, alphaMax_)
+        readInOpenRange(dict, "alphaMinFriction", dimless, 0, alphaMax_)
     ),
-    Fr_("Fr", dimPressure, readNonNegative(dict, "Fr")),
-    eta0_(readPositive(dict, "eta0", 3)),
-    eta1_(readNonNegative(dict, "eta1", 5))
+    Fr_("Fr", dimPressure, readNonNegative(dict, "Fr", dimPressure)),
+    eta0_(readPositive(dict, "eta0", dimless, 3)),
+    eta1_(readNonNegative(dict, "eta1", dimless, 5))
 {
     Info<< "    alphaMax: " << alphaMax_
         << ", alphaMinFriction: " << alphaMinFriction_

@@ -31,7 +31,7 @@ namespace sediment
 
 Foam::sediment::ppModel::ppModel(const dictionary& dict)
 :
-    alphaMax_(readInOpenRange(dict, "alphaMax", 0, 1)),
+    alphaMax_(readInOpenRange(dict, "alphaMax", dimless, 0, 1)),
     packingLimiter_(dict.lookupOrDefault<bool>("packingLimiter", true))
 {}
 

@@ -22,10 +22,20 @@ Foam::sediment::ppModel::New(const dictionary& dict)
 {
     Info<< "Contact pressure (" << dict.name() << ")" << endl;
 
-    return selectConstructor(dict, "ppModel", *dictionaryConstructorTablePtr_)
+    const HashTable<word> sedFoamModels
+    ({
+        {"Chauchat", "JohnsonJackson"},
+        {"Hsu", "JohnsonJackson"},
+        {"MerckelbachKranenburg", "JohnsonJackson"}
+    });
+
+    return selectConstructor
     (
-        dict
-    );
+        dict,
+        "ppModel",
+        *dictionaryConstructorTablePtr_,
+        sedFoamModels
+    )(dict);
 }
 
 
