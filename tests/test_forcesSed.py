@@ -719,3 +719,90 @@ def test_mass_and_rho_object(mesh3, tmp_path):
         rhoObject=RHO_OBJ))
     assert proc.returncode != 0
     assert "'mass'" in proc.stdout and "'rhoObject'" in proc.stdout
+
+
+# --------------------------------------------------------------------------
+# Centre of rotation and axes as OpenFOAM's forces reads them: CofR, sedFoam's
+# origin + coordinateRotation, or a coordinateSystem dictionary
+
+E1 = np.array([0.6, 0.8, 0.0])                       # local axes
+E3 = np.array([0.0, 0.0, 1.0])
+E2 = np.cross(E3, E1)
+
+
+def axes_entry(name, position, patches="(body bodyTop)"):
+    """A forcesSed entry with the position/axes text given verbatim."""
+    return ("    %s\n    {\n        type         forcesSed;\n"
+            "        libs         (\"libforcesSed.so\");\n"
+            "        patches      %s;\n        rhoObject    %s;\n"
+            "        %s\n    }\n" % (name, patches, fmt(RHO_OBJ), position))
+
+
+def sedfoam_axes(e1, e3):
+    return ("origin %s; coordinateRotation { type axesRotation; e1 %s; "
+            "e3 %s; }" % (fmt(COFR3), fmt(e1), fmt(e3)))
+
+
+@pytest.fixture(scope="module")
+def axes_case(mesh3, tmp_path_factory):
+    case = tmp_path_factory.mktemp("forcesSedAxes") / "case"
+    shutil.copytree(mesh3, case, ignore=shutil.ignore_patterns(
+        "postProcessing", "log.*"))
+    write_control(case, "".join([
+        axes_entry("cofr", "CofR %s;" % fmt(COFR3)),
+        axes_entry("sedFoamIdentity", sedfoam_axes((1, 0, 0), (0, 0, 1))),
+        axes_entry("sedFoamRotated", sedfoam_axes(E1, E3)),
+        axes_entry("coordinateSystem",
+                   "coordinateSystem { origin %s; rotation { type axes; "
+                   "e1 %s; e3 %s; } }" % (fmt(COFR3), fmt(E1), fmt(E3))),
+    ]))
+    proc = run('postProcess -time 0 -fields "%s"' % FIELDS, case,
+               log="log.postProcess")
+    return case, proc.stdout
+
+
+def data_rows(case, name, kind):
+    path = case / "postProcessing" / name / "0" / (kind + ".dat")
+    return [ln for ln in path.read_text().splitlines()
+            if not ln.startswith("#")]
+
+
+def test_origin_identity_rotation_equals_cofr(axes_case):
+    """origin + an identity coordinateRotation: the files of CofR, bit for
+    bit, and the closed forms."""
+    case, _ = axes_case
+    for kind in ("force", "moment"):
+        assert data_rows(case, "sedFoamIdentity", kind) == \
+            data_rows(case, "cofr", kind)
+    check_closed3("3D origin+coordinateRotation identity",
+                  read_results(case, "sedFoamIdentity"))
+
+
+@pytest.mark.parametrize("name", ["sedFoamRotated", "coordinateSystem"])
+def test_rotated_axes_give_local_components(axes_case, name):
+    """Moments about origin, every column in the local axes (e1, e2, e3):
+    the global result of CofR projected on them; header and log say so."""
+    case, log = axes_case
+    glob, local = read_results(case, "cofr"), read_results(case, name)
+    for kind in ("force", "moment"):
+        for col in ("total",) + CONTRIBUTIONS:
+            g = glob[kind][col]
+            expected = np.array([E1 @ g, E2 @ g, E3 @ g])
+            scale = max(np.linalg.norm(glob[kind][c]) for c in CONTRIBUTIONS)
+            check("%s %s %s" % (name, kind, col), local[kind][col], expected,
+                  scale)
+        text = (case / "postProcessing" / name / "0" /
+                (kind + ".dat")).read_text()
+        assert re.search(r"# axes\s+: local", text), text[:800]
+    assert "files and log in these local axes" in log
+
+
+def test_cofr_and_origin_together(mesh3, tmp_path):
+    proc = error_case(mesh3, tmp_path, axes_entry(
+        "ambiguous", "CofR %s; %s" % (fmt(COFR3), sedfoam_axes(E1, E3))))
+    assert proc.returncode != 0
+    out = proc.stdout
+    assert "FOAM FATAL IO ERROR" in out, out[-2000:]
+    for s in ("ambiguous", "'CofR'", "'origin'", "coordinateSystem",
+              "found: 2(CofR origin)", "controlDict"):
+        assert s in out, (s, out[-2000:])

@@ -20,6 +20,8 @@ License
 #include "processorPolyPatch.H"
 #include "ListListOps.H"
 #include "sedimentChecks.H"
+#include "coordinateSystem.H"
+#include "FlatOutput.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -107,7 +109,7 @@ void Foam::functionObjects::forcesSed::readRhoFluid(const dictionary& dict)
 {
     if (dict.found("rhoFluid"))
     {
-        rhoFluid_ = sediment::readPositive(dict, "rhoFluid");
+        rhoFluid_ = sediment::readPositive(dict, "rhoFluid", dimDensity);
         return;
     }
 
@@ -116,7 +118,7 @@ void Foam::functionObjects::forcesSed::readRhoFluid(const dictionary& dict)
     if (mesh_.foundObject<IOdictionary>(tpName))
     {
         const IOdictionary& tp = mesh_.lookupObject<IOdictionary>(tpName);
-        rhoFluid_ = sediment::readPositive(tp.subDict("phaseb"), "rho");
+        rhoFluid_ = sediment::readPositive(tp.subDict("phaseb"), "rho", dimDensity);
         return;
     }
 
@@ -140,7 +142,73 @@ void Foam::functionObjects::forcesSed::readRhoFluid(const dictionary& dict)
     }
 
     const IOdictionary tp(io);
-    rhoFluid_ = sediment::readPositive(tp.subDict("phaseb"), "rho");
+    rhoFluid_ = sediment::readPositive(tp.subDict("phaseb"), "rho", dimDensity);
+}
+
+
+void Foam::functionObjects::forcesSed::readCoordinateSystem
+(
+    const dictionary& dict
+)
+{
+    const word csysName(coordinateSystem::typeName_());
+
+    wordList given;
+    for (const word& key : {word("CofR"), word("origin"), csysName})
+    {
+        if (dict.found(key))
+        {
+            given.append(key);
+        }
+    }
+
+    if (given.size() != 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << type() << " " << name() << ": give one of 'CofR', 'origin'"
+            << " (with coordinateRotation, rotation or e1/e2/e3) and '"
+            << csysName << "' in " << dict.name() << nl
+            << "    found: " << flatOutput(given) << nl
+            << exit(FatalIOError);
+    }
+
+    coordSys_.clear();
+
+    if (given[0] == "CofR")
+    {
+        coordSys_.origin() = dict.get<point>("CofR");
+    }
+    else if (given[0] == csysName)
+    {
+        // New() for an indirect (global) coordinate system, as forces does
+        coordSys_ = coordinateSystem::New(obr_, dict, csysName);
+    }
+    else
+    {
+        coordSys_ = coordSystem::cartesian(dict);
+    }
+
+    localAxes_ = (coordSys_.R() != tensor::I);
+}
+
+
+Foam::FixedList<Foam::vector, Foam::functionObjects::forcesSed::nContributions>
+Foam::functionObjects::forcesSed::outputValues
+(
+    const FixedList<vector, nContributions>& values
+) const
+{
+    if (!localAxes_)
+    {
+        return values;
+    }
+
+    FixedList<vector, nContributions> local;
+    forAll(values, i)
+    {
+        local[i] = coordSys_.localVector(values[i]);
+    }
+    return local;
 }
 
 
@@ -245,7 +313,14 @@ void Foam::functionObjects::forcesSed::writeFileHeader
 {
     writeHeader(os, title + " on the body (Eqs. 17-22), " + type());
     writeHeaderValue(os, "patches", patchNames());
-    writeHeaderValue(os, "CofR", CofR_);
+    writeHeaderValue(os, "CofR", coordSys_.origin());
+    if (localAxes_)
+    {
+        writeHeaderValue(os, "axes", word("local"));
+        writeHeaderValue(os, "e1", coordSys_.e1());
+        writeHeaderValue(os, "e2", coordSys_.e2());
+        writeHeaderValue(os, "e3", coordSys_.e3());
+    }
     writeHeaderValue(os, "rhoFluid", rhoFluid_);
     if (mass_ > 0)
     {
@@ -369,7 +444,8 @@ Foam::functionObjects::forcesSed::forcesSed
     writeFile(mesh_, name),
     logDefault_(log),
     patchIDs_(),
-    CofR_(Zero),
+    coordSys_(),
+    localAxes_(false),
     rhoFluid_(0),
     mass_(-1),
     rhoObject_(-1),
@@ -405,7 +481,8 @@ Foam::functionObjects::forcesSed::forcesSed
     writeFile(mesh_, name),
     logDefault_(log),
     patchIDs_(),
-    CofR_(Zero),
+    coordSys_(),
+    localAxes_(false),
     rhoFluid_(0),
     mass_(-1),
     rhoObject_(-1),
@@ -463,7 +540,7 @@ bool Foam::functionObjects::forcesSed::read(const dictionary& dict)
 
     readPatches(dict);
 
-    CofR_ = dict.get<point>("CofR");
+    readCoordinateSystem(dict);
 
     dict.readIfPresent("p", pName_);
     dict.readIfPresent("pS", pSName_);
@@ -482,14 +559,22 @@ bool Foam::functionObjects::forcesSed::read(const dictionary& dict)
             << " 'rhoObject' in " << dict.name() << ", not both" << nl
             << exit(FatalIOError);
     }
-    mass_ = sediment::readPositive(dict, "mass", -1);
-    rhoObject_ = sediment::readPositive(dict, "rhoObject", -1);
+    mass_ = sediment::readPositive(dict, "mass", dimMass, -1);
+    rhoObject_ = sediment::readPositive(dict, "rhoObject", dimDensity, -1);
 
     Log << type() << " " << name() << ":" << nl
         << "    patches   : "
         << patchNames() << nl
-        << "    CofR      : " << CofR_ << nl
-        << "    rhoFluid  : " << rhoFluid_ << nl;
+        << "    CofR      : " << coordSys_.origin() << nl;
+
+    if (localAxes_)
+    {
+        Log << "    axes      : e1 " << coordSys_.e1() << ", e2 "
+            << coordSys_.e2() << ", e3 " << coordSys_.e3()
+            << " (files and log in these local axes)" << nl;
+    }
+
+    Log << "    rhoFluid  : " << rhoFluid_ << nl;
 
     if (mass_ > 0)
     {
@@ -548,7 +633,7 @@ void Foam::functionObjects::forcesSed::calcForcesMoment()
         const vectorField& Sf = Sfb[patchi];
         const vectorField& Cf = Cfb[patchi];
 
-        const vectorField Md(Cf - CofR_);
+        const vectorField Md(Cf - coordSys_.origin());
 
         // Eq. 17: excess pore pressure
         const vectorField fF(Sf*p.boundaryField()[patchi]);
@@ -611,7 +696,7 @@ void Foam::functionObjects::forcesSed::calcForcesMoment()
         closureWarned_ = true;
     }
 
-    const vector Mc(centroid_ - CofR_);
+    const vector Mc(centroid_ - coordSys_.origin());
 
     // Eq. 21: buoyancy
     const label ib = static_cast<label>(contribution::buoyancy);
@@ -650,16 +735,16 @@ bool Foam::functionObjects::forcesSed::execute()
 bool Foam::functionObjects::forcesSed::write()
 {
     Log << type() << " " << name() << " write:" << nl;
-    logValues("forces", force_);
-    logValues("moments", moment_);
+    logValues("forces", outputValues(force_));
+    logValues("moments", outputValues(moment_));
     Log << "    body volume      : " << V_ << nl
         << "    body centroid    : " << centroid_ << nl << endl;
 
     if (Pstream::master() && writeToFile())
     {
         createFiles();
-        writeRow(forceFilePtr_(), force_);
-        writeRow(momentFilePtr_(), moment_);
+        writeRow(forceFilePtr_(), outputValues(force_));
+        writeRow(momentFilePtr_(), outputValues(moment_));
     }
 
     // Collective (every processor sends its faces); writeToFile() is false

@@ -39,6 +39,16 @@ Description
     taken about the centre of rotation CofR: (Cf - CofR)^f per face for the
     surface contributions, (centroid - CofR)^f for buoyancy and gravity.
 
+    The centre of rotation is given as OpenFOAM's forces function object
+    reads it (OpenFOAM's coordinateSystem): \c CofR (global axes), or
+    \c origin with a \c coordinateRotation (or \c rotation) dictionary or
+    \c e1/e2/e3 entries (sedFoam's form), or a \c coordinateSystem
+    dictionary (its origin and rotation; also a name of
+    constant/coordinateSystems).  With a rotation other than the identity
+    the files and the log give the components in the local axes, as
+    OpenFOAM's forces does; the programmatic results (force(), moment(),
+    forceTotal(), ...) are always global.
+
     The body volume V and centroid follow from the patch geometry by the
     divergence theorem, restricted to the nD geometric directions of the mesh
     (relative to a reference point x0, the area-weighted patch centre):
@@ -99,6 +109,15 @@ Usage
 
         patches         (sphere);
         CofR            (0 0 0.08);
+        // or sedFoam's form:
+        //  origin      (0 0 0.08);
+        //  coordinateRotation { type axesRotation; e1 (1 0 0); e3 (0 0 1); }
+        // or:
+        //  coordinateSystem
+        //  {
+        //      origin  (0 0 0.08);
+        //      rotation { type axes; e1 (1 0 0); e3 (0 0 1); }
+        //  }
         rhoObject       1120;       // or: mass 2.0e-3; (or neither)
         rhoFluid        970;        // default: phaseb/rho of
                                     // constant/transportProperties
@@ -119,7 +138,9 @@ Usage
         type      | Type name: forcesSed                   | yes      |
         libs      | Library: ("libforcesSed.so")           | yes      |
         patches   | Body patches (names, regular expressions or groups) | yes |
-        CofR      | Centre of rotation for the moments     | yes      |
+        CofR      | Centre of rotation (global axes)       | one of 3 |
+        origin    | Centre of rotation; local axes from coordinateRotation, rotation or e1/e2/e3 | one of 3 |
+        coordinateSystem | Dictionary: origin and rotation | one of 3 |
         rhoObject | Body density [kg/m3], > 0: mass = rhoObject V | no | none
         mass      | Body mass [kg], > 0 (not with rhoObject) | no     | none
         rhoFluid  | Fluid density rho^f [kg/m3], > 0       | no | phaseb/rho
@@ -150,7 +171,8 @@ Usage
     \endverbatim
 
 Note
-  - \c mass and \c rhoObject together are a FatalIOError.
+  - \c mass and \c rhoObject together are a FatalIOError, as is more
+    (or less) than one of \c CofR, \c origin and \c coordinateSystem.
   - In a 2-D case \c mass is the mass of the slab of body inside the domain.
   - A patch entry that matches no patch (nor patch group) is a FatalIOError
     listing the valid patch names.  Processor patches are never included.
@@ -177,6 +199,7 @@ SourceFiles
 #include "OFstream.H"
 #include "FixedList.H"
 #include "Enum.H"
+#include "cartesianCS.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -228,8 +251,11 @@ private:
             //- Body patches
             labelList patchIDs_;
 
-            //- Centre of rotation for the moments
-            point CofR_;
+            //- Centre of rotation (origin) and axes of the output
+            coordSystem::cartesian coordSys_;
+
+            //- Whether the output is in local axes (rotation not identity)
+            bool localAxes_;
 
             //- Fluid density rho^f
             scalar rhoFluid_;
@@ -286,6 +312,16 @@ private:
         //- Set patchIDs_ from the patches entry, FatalIOError for entries
         //- that match nothing
         void readPatches(const dictionary& dict);
+
+        //- Set coordSys_ from CofR, origin (+ rotation) or
+        //- coordinateSystem, as OpenFOAM's forces function object does
+        void readCoordinateSystem(const dictionary& dict);
+
+        //- The values in the output axes (local when localAxes_)
+        FixedList<vector, nContributions> outputValues
+        (
+            const FixedList<vector, nContributions>& values
+        ) const;
 
         //- Read rhoFluid, default phaseb/rho of transportProperties
         void readRhoFluid(const dictionary& dict);
@@ -413,7 +449,13 @@ public:
             //- Centre of rotation
             const point& CofR() const
             {
-                return CofR_;
+                return coordSys_.origin();
+            }
+
+            //- Coordinate system of the output (origin: CofR)
+            const coordSystem::cartesian& coordSys() const
+            {
+                return coordSys_;
             }
 
 
