@@ -76,6 +76,15 @@ Foam::IOobject motionStateIO
 }
 
 
+// The body's name in messages: its patches
+Foam::string bodyName(const Foam::wordRes& patches)
+{
+    Foam::OStringStream os;
+    os  << Foam::flatOutput(patches);
+    return os.str();
+}
+
+
 bool restartStateFound(const Foam::polyMesh& mesh)
 {
     return motionStateIO(mesh, Foam::IOobject::READ_IF_PRESENT)
@@ -486,6 +495,14 @@ Foam::sixDoFRigidBodyMotionSedSolver::sixDoFRigidBodyMotionSedSolver
         coeffDict().found("addedMassCoefficient")
       ? sediment::readNonNegative(coeffDict(), "addedMassCoefficient")
       : 0
+    ),
+    coupling_
+    (
+        bodyName(patches_),
+        bodyDict_,
+        motion_,
+        addedMassCoefficient_,
+        initialState(mesh, bodyDict_)
     )
 {
     checkCoefficients();
@@ -549,6 +566,7 @@ void Foam::sixDoFRigidBodyMotionSedSolver::solve()
         writeState();
         stepStartState_.clear();
         motion_.state().write(stepStartState_);
+        coupling_.writeState(stepStartState_);
         motion_.newTime();
         curTimeIndex_ = runTime.timeIndex();
     }
@@ -568,11 +586,16 @@ void Foam::sixDoFRigidBodyMotionSedSolver::solve()
         dict.set("type", functionObjects::forcesSed::typeName);
         dict.set("patches", patches_);
         dict.set("CofR", motion_.centreOfRotation());
-        dict.set("log", false);
+        dict.set("log", debug > 0);
         dict.set("writeToFile", false);
 
         functionObjects::forcesSed forces("forcesSed", db(), dict, false);
         forces.calcForcesMoment();
+        if (debug)
+        {
+            // The contributions at every body update (DebugSwitches)
+            forces.write();
+        }
 
         F += forces.forceTotal();
         M += forces.momentTotal();
@@ -580,18 +603,26 @@ void Foam::sixDoFRigidBodyMotionSedSolver::solve()
         addedMass = addedMassCoefficient_*forces.rhoFluid()*forces.bodyVolume();
     }
 
+    // Added mass and the medium's stiffness and damping on both sides of
+    // Eq. 23, (m + M) a = F + M a* (the base class takes a = Fupdate/m)
+    vector Fupdate
+    (
+        coupling_.coupledForce
+        (
+            F,
+            m,
+            addedMass,
+            g,
+            motion_.state().v(),
+            runTime.deltaTValue(),
+            firstIter
+        )
+    );
+    vector Mupdate(M);
+
     // A restart continues exactly: the first, unrelaxed acceleration of the
     // process is given the relaxed value of the uninterrupted run (exact
     // without restraints, whose force is then relaxed too)
-    vector Fupdate(F);
-    vector Mupdate(M);
-
-    // Added-mass estimate on both sides of Eq. 23, (m + A) a = F + A a*: the
-    // base class takes a = Fupdate/m
-    if (addedMass > 0)
-    {
-        Fupdate = m/(m + addedMass)*(F + addedMass*motion_.state().a());
-    }
     if (firstAccelerationUpdateInProcess && restarted_)
     {
         const scalar aRelax =
@@ -655,6 +686,7 @@ bool Foam::sixDoFRigidBodyMotionSedSolver::writeObject
     else
     {
         motion_.state().write(state);
+        coupling_.writeState(state);
     }
 
     return state.regIOobject::writeObject(fmt, ver, cmp, valid);

@@ -112,6 +112,7 @@ Usage
         writeState     | Write postProcessing/.../state.dat       | no       | true
         forces         | Sub-dictionary passed to forcesSed (field names, rhoFluid) | no | empty
         addedMassCoefficient | C_a of the added-mass estimate of the body update, >= 0 (0.5 sphere, 1 cylinder) | no | 0
+        implicitCoupling | Implicit coupling with the medium's stiffness and damping (implicitBodyCoupling.H) | no | off
         rho, rhoInf    | Stock keys of kinematic solvers: ignored (the pressures are dynamic) | no |
     \endtable
     Light bodies: with addedMassCoefficient C_a > 0 the body update solves
@@ -143,6 +144,7 @@ SourceFiles
 
 #include "displacementMotionSolver.H"
 #include "sixDoFRigidBodyMotion.H"
+#include "implicitBodyCoupling.H"
 #include "writeFile.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -214,6 +216,9 @@ class sixDoFRigidBodyMotionSedSolver
 
         //- Added-mass coefficient C_a of the coupled body update
         scalar addedMassCoefficient_;
+
+        //- Implicit coupling of the translation with the medium
+        implicitBodyCoupling coupling_;
 
 
     // Private Member Functions

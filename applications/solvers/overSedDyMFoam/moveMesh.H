@@ -12,7 +12,14 @@ if (mesh.moving())
 }
 if (bodyMotion)
 {
-    guard.checkBody(bodyMotion->motion().centreOfMass());
+    const sixDoFRigidBodyMotion& body = bodyMotion->motion();
+    guard.checkBody
+    (
+        body.centreOfMass(),
+        body.v(),
+        body.state().a(),
+        runTime.deltaTValue()
+    );
 }
 #include "stopOnFault.H"
 

@@ -19,7 +19,9 @@ Description
 
     - a solved field with a NaN, an Inf or a velocity above maxVelocity;
     - a cell of negative or zero volume after the mesh motion;
-    - a rigid body whose centre of mass has left the mesh bounds;
+    - a rigid body whose centre of mass has left the mesh bounds, or whose
+      velocity exceeds maxVelocity, or whose acceleration would reach it
+      within one time step (or is not finite);
     - linear solves that reach their maximum number of iterations without
       converging during more than maxNonConvergedSteps consecutive time
       steps.
@@ -232,13 +234,46 @@ public:
         }
 
         //- A body centre outside the bounds of the mesh
-        bool checkBody(const point& centre)
+        bool checkBody
+        (
+            const point& centre,
+            const vector& velocity,
+            const vector& acceleration,
+            const scalar deltaT
+        )
         {
-            if (!mesh_.bounds().contains(centre))
+            // An acceleration that would reach maxVelocity within one
+            // time step is a diverged body update
+            const scalar maxAcceleration = maxVelocity_/deltaT;
+
+            OStringStream os;
+            if (!std::isfinite(magSqr(velocity)) || mag(velocity) > maxVelocity_)
             {
-                OStringStream os;
+                os  << "Body velocity " << velocity << " above maxVelocity "
+                    << maxVelocity_ << " (or not finite): the body update"
+                    << " diverged (a time step too large for its coupling"
+                    << " with the medium, see implicitCoupling; or mesh"
+                    << " folding of a long travel)";
+            }
+            else if
+            (
+                !std::isfinite(magSqr(acceleration))
+             || mag(acceleration) > maxAcceleration
+            )
+            {
+                os  << "Body acceleration " << acceleration << " above"
+                    << " maxVelocity/deltaT " << maxAcceleration
+                    << " (or not finite): the body update diverged (a time"
+                    << " step too large for its coupling with the medium,"
+                    << " see implicitCoupling)";
+            }
+            else if (!mesh_.bounds().contains(centre))
+            {
                 os  << "The body has left the domain: centre of mass "
                     << centre << " outside the mesh bounds " << mesh_.bounds();
+            }
+            if (!os.str().empty())
+            {
                 fault_ = os.str();
             }
             syncFault();

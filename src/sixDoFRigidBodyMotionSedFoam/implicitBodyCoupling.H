@@ -1,0 +1,229 @@
+/*---------------------------------------------------------------------------*\
+  overSedDyMFoam: two-phase sediment transport with moving rigid bodies
+  on OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of overSedDyMFoam.
+
+    overSedDyMFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See the file LICENSE.
+
+Class
+    Foam::implicitBodyCoupling
+
+Description
+    Implicit coupling of a rigid body with the surrounding medium (fluid and
+    dense packing) in the translational update of Eq. 23, m a = F.
+
+    Over a time step the force F of forcesSed changes with the body's motion:
+    the added mass A of the fluid, and, in a packing, the stiffness
+    K = -dF/dx of its contact pressure (bulk modulus alpha dp_c/dalpha) and
+    the damping C = -dF/dv of the drag, the Darcy flow and the mu(I)
+    stress.  The forces are those of the fields at the start of the step
+    (x0, v0), one step late: with K and C of the packing the explicit
+    update m a = F(x0, v0) oscillates at sqrt(K/m) and diverges once
+    C dt or K dt^2 exceed the body's mass (the ~300 Hz oscillation of the
+    freed cylinder of 2DCylinderUniformGranularFlow).  Here the force is
+    linearised about the state that the fields were computed with,
+    \f[
+        F(x, v, a) \approx F^* - K (x - x^*) - C (v - v^*) - A (a - a^*),
+    \f]
+    and, with Newmark's v = v0 + aDamp dt ((1 - gamma) a0 + gamma a),
+    x = x0 + dt v0 + aDamp dt^2 ((0.5 - beta) a0 + beta a), the body update
+    solves the implicit (trapezoidal) equation of the body on its spring and
+    damper,
+    \f[
+        (m + M) a = F^* + A a_0 - K (\Delta t v_0 + aDamp (0.5 - \beta)
+        \Delta t^2 a_0) - C aDamp (1 - \gamma) \Delta t a_0,
+        \quad M = A + aDamp \gamma \Delta t C + aDamp \beta \Delta t^2 K
+    \f]
+    at the first call of a time step (fields of the step start), and
+    (m + M) a = F^* + M a^* at the next outer correctors when the body moves
+    in each of them (F^* then belongs to the state x(a^*), v(a^*) of the same
+    step).  This is the standard implicit treatment of a linear spring and
+    damper in Newmark's method (Newmark 1959; Hughes 2000, The Finite
+    Element Method, Sec. 9.1), applied to the medium's response as the
+    added-mass and added-damping partitioned schemes do (Banks, Henshaw,
+    Schwendeman & Tang 2017, J. Comput. Phys. 343, 469-500): K and C only
+    act on the change of the state over the step, so that a steady motion
+    (a = 0) has the force balance F = m a of the fields up to
+    K v dt (0.02 % of the lift excess of the freed cylinder at dt = 2e-3 s),
+    while the stiff response of the packing is integrated implicitly.
+    Unlike a damper restraint (-c v) or acceleration damping or relaxation
+    (more inertia, a delayed force), the slow motion is not slowed: the
+    rise of the freed cylinder does not change when C is multiplied by ten.
+
+    K and C are estimates of the medium's response, given by the case:
+    - K: the bulk modulus B = alpha dp_c/dalpha of the packing at the body
+      (Eq. 9), times the body's length for a 2-D body (the ~300 Hz of the
+      freed cylinder: K = m omega^2 = 150 N/m for a 1.5 mm slab, B = 1e5 Pa),
+      or times its diameter for a 3-D body;
+    - C: at least the quasi-static resistance of the medium to the motion
+      (force excess per velocity of a steady motion), larger for stability
+      at large time steps: it only changes the approach to a steady motion.
+    Convergence within the time step (moveMeshOuterCorrectors yes) is the
+    force residual |F(a*) - m a*| along the free directions relative to the
+    body's weight m |g| (|F| where g = 0), logged at every outer corrector;
+    a time step that ends above the tolerance is warned about.
+    Rotations are updated as by OpenFOAM (explicitly).
+
+Usage
+    In sixDoFRigidBodyMotionCoeffs of constant/dynamicMeshDict, with
+    accelerationRelaxation 1:
+    \verbatim
+    implicitCoupling
+    {
+        stiffness       150;        // K [N/m]
+        damping         1.65;       // C [N s/m]
+        tolerance       1e-3;       // residual force / weight
+    }
+    \endverbatim
+
+    \table
+        Property  | Description                                      | Required | Default
+        stiffness | K = -dF/dx of the medium [N/m], >= 0, finite     | no       | 0
+        damping   | C = -dF/dv of the medium [N s/m], >= 0, finite   | no       | 0
+        tolerance | Force residual of the body relative to its weight, in (0, 1) | no | 1e-3
+    \endtable
+    Without the dictionary and with addedMassCoefficient 0 the update is
+    OpenFOAM's explicit one, m a = F (the pure-fluid tutorials).
+
+    Needs the Newmark (gamma, beta) or CrankNicolson (aoc, voc) body solver:
+    the symplectic solver has no implicit form.
+
+SourceFiles
+    implicitBodyCoupling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef implicitBodyCoupling_H
+#define implicitBodyCoupling_H
+
+#include "sixDoFRigidBodyMotion.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                    Class implicitBodyCoupling Declaration
+\*---------------------------------------------------------------------------*/
+
+class implicitBodyCoupling
+{
+private:
+
+    // Private Data
+
+        //- Name of the body (its patches), for messages
+        string bodyName_;
+
+        //- Coupling active (dictionary given or added mass)
+        bool active_;
+
+        //- Added-mass coefficient C_a (A = C_a rho_f V)
+        scalar addedMassCoefficient_;
+
+        //- Stiffness and damping of the medium (initial estimates)
+        scalar stiffness_;
+        scalar damping_;
+
+        //- Residual force relative to the weight at convergence
+        scalar tolerance_;
+
+        //- Derivatives of the end-of-step velocity (per dt) and position
+        //- (per dt^2) with respect to the new and the step-start
+        //- accelerations, of the body solver
+        scalar vPerA_;
+        scalar vPerA0_;
+        scalar xPerA_;
+        scalar xPerA0_;
+
+        //- Projector on the free translations
+        tensor freeTranslation_;
+
+        //- Acceleration of the last update, with which the current fields
+        //- were computed
+        vector lastAcceleration_;
+
+        //- Call within the current time step (0: none yet)
+        label iteration_;
+
+        //- Relative residual of the last call
+        scalar residual_;
+
+        //- Time steps that ended with a residual above tolerance
+        label nNotConverged_;
+
+
+    // Private Member Functions
+
+        //- The free-translation projector of the body's constraints
+        static tensor freeTranslation
+        (
+            const dictionary& coeffs,
+            const sixDoFRigidBodyMotion& motion
+        );
+
+        //- Read and check the coefficients
+        void read(const dictionary& coeffs);
+
+        //- Stop on a negative, infinite or NaN effective mass
+        void checkEffectiveMass(const word& what, const scalar value) const;
+
+
+public:
+
+    // Constructors
+
+        //- From the body coefficients, the body and its restart state
+        implicitBodyCoupling
+        (
+            const string& bodyName,
+            const dictionary& coeffs,
+            const sixDoFRigidBodyMotion& motion,
+            const scalar addedMassCoefficient,
+            const dictionary& restartState
+        );
+
+
+    // Member Functions
+
+        //- Coupling in use
+        bool active() const
+        {
+            return active_;
+        }
+
+        //- The force to hand to sixDoFRigidBodyMotion::update so that the
+        //- linearised Eq. 23 holds for the translation; addedMass is
+        //- A = C_a rho_f V of the current fluid and body volume,
+        //- stepStartVelocity v0 (used at the first call of a time step)
+        vector coupledForce
+        (
+            const vector& F,
+            const scalar mass,
+            const scalar addedMass,
+            const vector& g,
+            const vector& stepStartVelocity,
+            const scalar deltaT,
+            const bool newTimeStep
+        );
+
+        //- Write the state a restart needs into the motion state
+        void writeState(dictionary& state) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
