@@ -42,9 +42,17 @@ Two short runs:
   neutrally buoyant in the packing at rest), the cylinder rises (by more
   than 0.05 d), and slowly (|v| < u0/2 after the release transient of
   0.05 s: a quasi-static motion through the yielding packing, no elastic
-  oscillation (+-0.03 to 0.1 m/s without the damping of
-  dynamicMeshDict.free; +-0.01-0.02 m/s with NoSlip at maxCo 0.1, hence
-  the freed stage's default maxCo 0.02) nor runaway).
+  oscillation (+-0.1 m/s at ~300 Hz with the real mass and the explicit
+  update) nor runaway).
+- freed with the real inertia, no damper and the unrelaxed force, at the
+  freed stage's default maxCo 0.2 (implicit coupling of the packing's
+  stiffness and damping, dynamicMeshDict.free): no oscillation (max |v|
+  after the release transient of 0.05 s within 20 % of the mean rise
+  velocity) and the rise after that transient within 3 % of the same run
+  at maxCo 0.02 (time-step convergence).  Both fail without the coupling
+  (K = C = 0: the explicit update oscillates against the packing) or
+  without its convergence in the outer correctors (one body update per
+  step: the mean rise velocity 15 % low at maxCo 0.2).
 - with a free rigid lid on top (-top lid, the DEM's glued top layer; 20 d
   channel, NoSlip, 0.3 s): the lid moves as one body between rest and u0
   and the grains exert no net force on it.
@@ -56,6 +64,7 @@ the contact pressure, the friction or the slip condition are broken
 import json
 import math
 import re
+import shutil
 
 import numpy as np
 import pytest
@@ -64,7 +73,7 @@ from conftest import run
 from oversed.body import read_state
 from oversed.foam import (latest_time, read_internal, read_labelled_columns,
                           read_patch_value)
-from smallCases import CYLINDER_TUTORIAL
+from smallCases import CYLINDER_TUTORIAL, copy, set_controls, time_dirs
 
 TUTORIAL = CYLINDER_TUTORIAL
 RHO_S, RHO_F, G, D_GRAIN, U0 = 2500.0, 50.0, 9.81, 1.5e-3, 0.01
@@ -93,9 +102,10 @@ def flow(tmp_path_factory):
                   "-cylinderBC Slip", "-endTime 0.6")
 
 
-def allrun_free(static, case, bc):
+def allrun_free(static, case, bc, *options):
     run(f"./Allrun -free -mesh M0 -cylinderBC {bc} -from '{static}' "
-        f"-case '{case}' -endTime 0.25", TUTORIAL, timeout=600)
+        f"-case '{case}' -endTime 0.25 " + " ".join(options), TUTORIAL,
+        timeout=900)
     return case
 
 
@@ -103,6 +113,13 @@ def allrun_free(static, case, bc):
 def free(flow, tmp_path_factory):
     return allrun_free(flow, tmp_path_factory.mktemp("cylinder") / "free",
                        "Slip")
+
+
+@pytest.fixture(scope="module")
+def free_fine(flow, tmp_path_factory):
+    """The freed cylinder of `free` at a ten times smaller Courant number."""
+    return allrun_free(flow, tmp_path_factory.mktemp("cylinder") / "freeFine",
+                       "Slip", "-maxCo 0.02")
 
 
 @pytest.fixture(scope="module")
@@ -241,6 +258,52 @@ def test_freed_cylinder_rises_slowly(bc, request):
           f"0.05 s = {vmax:.2e} m/s")
     assert rise > 0.05
     assert vmax < 0.5 * U0
+
+
+def rise_after_release(case, after=0.05):
+    """Rise [d] after the release transient, mean rise velocity over that
+    window and max |v| in it."""
+    s = read_state(case)
+    t = s["t"] - s["t"][0]
+    late = t >= after
+    rise = (s["y"][late][-1] - s["y"][late][0]) / D_GRAIN
+    mean_v = (s["y"][late][-1] - s["y"][late][0]) / (t[late][-1] - t[late][0])
+    return rise, mean_v, np.abs(s["v"][late]).max()
+
+
+def test_freed_cylinder_real_inertia_time_step_converged(free, free_fine):
+    rise, mean_v, vmax = rise_after_release(free)
+    rise_fine, mean_v_fine, vmax_fine = rise_after_release(free_fine)
+    print(f"maxCo 0.2: rise {rise:+.4f} d after 0.05 s, mean v {mean_v:.3e}, max |v| "
+          f"{vmax:.3e} m/s; maxCo 0.02: {rise_fine:+.4f} d, {mean_v_fine:.3e}, "
+          f"{vmax_fine:.3e} m/s")
+    assert mean_v > 0 and mean_v_fine > 0
+    assert vmax < 1.2 * mean_v
+    assert vmax_fine < 1.2 * mean_v_fine
+    assert abs(rise / rise_fine - 1) < 0.03
+
+
+def test_freed_cylinder_restart_continues_exactly(free, tmp_path):
+    """A restart from the written time 0.1 s ends where the uninterrupted
+    run does: the coupling's state (the last acceleration and the slow flow
+    velocity of the medium, in uniform/sixDoFRigidBodyMotionState) is
+    restored with the body's.  Reset, the flow velocity would put the
+    stiffness on the whole body velocity, K v dt = 1.3 times the weight,
+    at the first step of the restart."""
+    case = copy(free, tmp_path / "restart")
+    for name in time_dirs(case):
+        if float(name) > 0.1 + 1e-9:
+            shutil.rmtree(case / name)
+    shutil.rmtree(case / "postProcessing")
+    set_controls(case, startFrom="latestTime")
+    run("overSedDyMFoam", case, log="log.restart")
+    s, r = read_state(free), read_state(case)
+    rise = s["y"][-1] - s["y"][0]
+    difference = abs((r["y"][-1] - s["y"][-1]) / rise)
+    print(f"restart at 0.1 s: end height differs by {difference:.2e} of the rise, "
+          f"{r['t'][-1]} against {s['t'][-1]} s")
+    assert abs(r["t"][-1] - s["t"][-1]) < 1e-9
+    assert difference < 1e-6
 
 
 @pytest.fixture(scope="module")

@@ -61,7 +61,8 @@ void Foam::implicitBodyCoupling::read(const dictionary& coeffs)
     const dictionary& dict =
         dictPtr ? *dictPtr : dictionary::null;
 
-    const wordList validKeys({"stiffness", "damping", "tolerance"});
+    const wordList validKeys
+    ({"stiffness", "damping", "relaxationTime", "tolerance"});
     for (const entry& e : dict)
     {
         if (!validKeys.found(e.keyword()))
@@ -77,6 +78,8 @@ void Foam::implicitBodyCoupling::read(const dictionary& coeffs)
         sediment::readNonNegative(dict, "stiffness", dimForce/dimLength, 0);
     damping_ =
         sediment::readNonNegative(dict, "damping", dimForce/dimVelocity, 0);
+    relaxationTime_ =
+        sediment::readPositive(dict, "relaxationTime", dimTime, GREAT);
     tolerance_ =
         sediment::readInOpenRange(dict, "tolerance", dimless, 0, 1, 1e-3);
 
@@ -160,12 +163,17 @@ Foam::implicitBodyCoupling::implicitBodyCoupling
     addedMassCoefficient_(addedMassCoefficient),
     stiffness_(0),
     damping_(0),
+    relaxationTime_(GREAT),
     tolerance_(1e-3),
     vPerA_(0.5),
     vPerA0_(0.5),
     xPerA_(0.25),
     xPerA0_(0.25),
     freeTranslation_(freeTranslation(coeffs, motion)),
+    flowVelocity_
+    (
+        restartState.lookupOrDefault<vector>("couplingFlowVelocity", Zero)
+    ),
     lastAcceleration_
     (
         restartState.lookupOrDefault<vector>
@@ -227,6 +235,12 @@ Foam::vector Foam::implicitBodyCoupling::coupledForce
             }
         }
         iteration_ = 0;
+
+        // Maxwell medium: the elastic part of its response follows the
+        // body's velocity less its slow flow, the velocity relaxed over tau
+        flowVelocity_ =
+            stepStartVelocity
+          + (flowVelocity_ - stepStartVelocity)*exp(-deltaT/relaxationTime_);
     }
     ++iteration_;
 
@@ -248,13 +262,14 @@ Foam::vector Foam::implicitBodyCoupling::coupledForce
     if (iteration_ == 1)
     {
         // The fields are those of the step-start state (x0, v0, a0 = a*):
-        // m a = F - K (x(a) - x0) - C (v(a) - v0) - A (a - a*)
+        // m a = F - K (x(a) - x0 - vFlow dt) - C (v(a) - v0) - A (a - a*)
         a =
             P
           & (
                 F
               + addedMass*aStar
-              - stiffness_*(deltaT*stepStartVelocity + dxda0*aStar)
+              - stiffness_
+               *(deltaT*(stepStartVelocity - flowVelocity_) + dxda0*aStar)
               - damping_*dvda0*aStar
             )/(mass + effectiveMass);
     }
@@ -284,6 +299,7 @@ void Foam::implicitBodyCoupling::writeState(dictionary& state) const
     if (active_)
     {
         state.set("couplingAcceleration", lastAcceleration_);
+        state.set("couplingFlowVelocity", flowVelocity_);
     }
 }
 

@@ -21,62 +21,72 @@ Description
     the added mass A of the fluid, and, in a packing, the stiffness
     K = -dF/dx of its contact pressure (bulk modulus alpha dp_c/dalpha) and
     the damping C = -dF/dv of the drag, the Darcy flow and the mu(I)
-    stress.  The forces are those of the fields at the start of the step
-    (x0, v0), one step late: with K and C of the packing the explicit
-    update m a = F(x0, v0) oscillates at sqrt(K/m) and diverges once
-    C dt or K dt^2 exceed the body's mass (the ~300 Hz oscillation of the
-    freed cylinder of 2DCylinderUniformGranularFlow).  Here the force is
-    linearised about the state that the fields were computed with,
-    \f[
-        F(x, v, a) \approx F^* - K (x - x^*) - C (v - v^*) - A (a - a^*),
-    \f]
-    and, with Newmark's v = v0 + aDamp dt ((1 - gamma) a0 + gamma a),
-    x = x0 + dt v0 + aDamp dt^2 ((0.5 - beta) a0 + beta a), the body update
-    solves the implicit (trapezoidal) equation of the body on its spring and
-    damper,
-    \f[
-        (m + M) a = F^* + A a_0 - K (\Delta t v_0 + aDamp (0.5 - \beta)
-        \Delta t^2 a_0) - C aDamp (1 - \gamma) \Delta t a_0,
-        \quad M = A + aDamp \gamma \Delta t C + aDamp \beta \Delta t^2 K
-    \f]
-    at the first call of a time step (fields of the step start), and
-    (m + M) a = F^* + M a^* at the next outer correctors when the body moves
-    in each of them (F^* then belongs to the state x(a^*), v(a^*) of the same
-    step).  This is the standard implicit treatment of a linear spring and
-    damper in Newmark's method (Newmark 1959; Hughes 2000, The Finite
-    Element Method, Sec. 9.1), applied to the medium's response as the
-    added-mass and added-damping partitioned schemes do (Banks, Henshaw,
-    Schwendeman & Tang 2017, J. Comput. Phys. 343, 469-500): K and C only
-    act on the change of the state over the step, so that a steady motion
-    (a = 0) has the force balance F = m a of the fields up to
-    K v dt (0.02 % of the lift excess of the freed cylinder at dt = 2e-3 s),
-    while the stiff response of the packing is integrated implicitly.
-    Unlike a damper restraint (-c v) or acceleration damping or relaxation
-    (more inertia, a delayed force), the slow motion is not slowed: the
-    rise of the freed cylinder does not change when C is multiplied by ten.
+    stress.  The explicit update m a = F(x0, v0) uses the force of the step
+    start: with the stiffness of a packing it oscillates at sqrt(K/m) and
+    diverges once K dt^2 or C dt exceed the body's mass (the ~300 Hz
+    oscillation of the freed cylinder of 2DCylinderUniformGranularFlow).
 
-    K and C are estimates of the medium's response, given by the case:
+    Here the force is linearised about the state that the fields were
+    computed with.  The packing is elastic at short times and flows at long
+    ones (a Maxwell medium): its elastic force follows the body's
+    displacement relative to the slow flow of the grains around it, whose
+    velocity v_f is the body velocity relaxed over the medium's relaxation
+    time tau (v_f = v0 + (v_f - v0) exp(-dt/tau) at each new step), so
+    that
+    \f[
+        F \approx F^* - K (x - x_0 - v_f \Delta t) - C (v - v_0)
+                   - A (a - a^*)
+    \f]
+    at the first call of a time step (fields of the step start), with
+    Newmark's v = v0 + aDamp dt ((1 - gamma) a0 + gamma a) and
+    x = x0 + dt v0 + aDamp dt^2 ((0.5 - beta) a0 + beta a):
+    \f[
+        (m + M) a = F^* + A a_0 - K ((v_0 - v_f) \Delta t
+                  + aDamp (0.5 - \beta) \Delta t^2 a_0)
+                  - C aDamp (1 - \gamma) \Delta t a_0,
+        \quad M = A + aDamp \gamma \Delta t C + aDamp \beta \Delta t^2 K,
+    \f]
+    and (m + M) a = F^* + M a^* at the next outer correctors when the body
+    moves in each of them (PIMPLE moveMeshOuterCorrectors: F^* then belongs
+    to the state x(a^*), v(a^*) of the same step).  This is the implicit
+    treatment of a spring and damper in Newmark's method (Hughes 2000, The
+    Finite Element Method, Sec. 9.1) applied to the medium's response, as
+    the added-mass and added-damping partitioned schemes do (Banks,
+    Henshaw, Schwendeman & Tang 2017, J. Comput. Phys. 343, 469-500).  A
+    steady motion (a = 0, v0 = v_f) has the force balance of the fields:
+    K and C act on changes of the motion only.  Without the relaxation
+    (tau infinite: an elastic solid) a steady motion keeps the imbalance
+    K v dt (measured: the freed cylinder's rise velocity 3-6 % low at
+    dt = 2e-3 s); with tau = 0 the stiffness acts only within the step and
+    the cylinder oscillates again.  Unlike a damper restraint (-c v),
+    acceleration damping or relaxation (more inertia, a delayed force), the
+    slow motion is not slowed.
+
+    K, C and tau are estimates of the medium's response, given by the case:
     - K: the bulk modulus B = alpha dp_c/dalpha of the packing at the body
-      (Eq. 9), times the body's length for a 2-D body (the ~300 Hz of the
-      freed cylinder: K = m omega^2 = 150 N/m for a 1.5 mm slab, B = 1e5 Pa),
-      or times its diameter for a 3-D body;
-    - C: at least the quasi-static resistance of the medium to the motion
-      (force excess per velocity of a steady motion), larger for stability
-      at large time steps: it only changes the approach to a steady motion.
-    Convergence within the time step (moveMeshOuterCorrectors yes) is the
-    force residual |F(a*) - m a*| along the free directions relative to the
-    body's weight m |g| (|F| where g = 0), logged at every outer corrector;
-    a time step that ends above the tolerance is warned about.
-    Rotations are updated as by OpenFOAM (explicitly).
+      (Eq. 9) times the body's length for a 2-D body, or its diameter for a
+      3-D one; or m omega^2 of the oscillation of the explicit update;
+    - C: the quasi-static resistance of the medium (force excess per
+      velocity of a steady motion);
+    - tau = C/K, the time over which the medium's elastic stress relaxes
+      into flow.
+    Convergence within the time step is the force residual
+    |F(a*) - m a*| along the free directions relative to the body's weight
+    m |g| (|F| where g = 0), logged at every outer corrector after the
+    first; steps that end above the tolerance are warned about (the first
+    and every hundredth).  Rotations are updated as by OpenFOAM
+    (explicitly).
 
 Usage
     In sixDoFRigidBodyMotionCoeffs of constant/dynamicMeshDict, with
-    accelerationRelaxation 1:
+    accelerationRelaxation 1 and, for the outer-corrector convergence,
+    PIMPLE { moveMeshOuterCorrectors yes; nOuterCorrectors 3; }:
     \verbatim
     implicitCoupling
     {
         stiffness       150;        // K [N/m]
         damping         1.65;       // C [N s/m]
+        relaxationTime  0.011;      // tau [s]
         tolerance       1e-3;       // residual force / weight
     }
     \endverbatim
@@ -85,10 +95,13 @@ Usage
         Property  | Description                                      | Required | Default
         stiffness | K = -dF/dx of the medium [N/m], >= 0, finite     | no       | 0
         damping   | C = -dF/dv of the medium [N s/m], >= 0, finite   | no       | 0
+        relaxationTime | tau of the medium's elastic response [s], > 0 | no    | infinite (elastic)
         tolerance | Force residual of the body relative to its weight, in (0, 1) | no | 1e-3
     \endtable
     Without the dictionary and with addedMassCoefficient 0 the update is
-    OpenFOAM's explicit one, m a = F (the pure-fluid tutorials).
+    OpenFOAM's explicit one, m a = F (the pure-fluid tutorials).  The
+    flow velocity and the last acceleration are kept in the restart state
+    (\<time\>/uniform/sixDoFRigidBodyMotionState).
 
     Needs the Newmark (gamma, beta) or CrankNicolson (aoc, voc) body solver:
     the symplectic solver has no implicit form.
@@ -131,6 +144,9 @@ private:
         scalar stiffness_;
         scalar damping_;
 
+        //- Relaxation time of the medium's elastic response [s]
+        scalar relaxationTime_;
+
         //- Residual force relative to the weight at convergence
         scalar tolerance_;
 
@@ -144,6 +160,10 @@ private:
 
         //- Projector on the free translations
         tensor freeTranslation_;
+
+        //- Slow velocity of the medium's flow with the body: the body
+        //- velocity relaxed over relaxationTime
+        vector flowVelocity_;
 
         //- Acceleration of the last update, with which the current fields
         //- were computed
