@@ -283,27 +283,43 @@ def test_freed_cylinder_real_inertia_time_step_converged(free, free_fine):
     assert abs(rise / rise_fine - 1) < 0.03
 
 
-def test_freed_cylinder_restart_continues_exactly(free, tmp_path):
-    """A restart from the written time 0.1 s ends where the uninterrupted
-    run does: the coupling's state (the last acceleration and the slow flow
-    velocity of the medium, in uniform/sixDoFRigidBodyMotionState) is
-    restored with the body's.  Reset, the flow velocity would put the
-    stiffness on the whole body velocity, K v dt = 1.3 times the weight,
-    at the first step of the restart."""
-    case = copy(free, tmp_path / "restart")
+def restart_at(free, case, keep_coupling_state=True):
+    """Restart a copy of the freed case from its written time 0.1 s to its
+    end; the end height's difference from the uninterrupted run, relative
+    to its rise."""
+    case = copy(free, case)
     for name in time_dirs(case):
         if float(name) > 0.1 + 1e-9:
             shutil.rmtree(case / name)
     shutil.rmtree(case / "postProcessing")
+    if not keep_coupling_state:
+        state = case / "0.1" / "uniform" / "sixDoFRigidBodyMotionState"
+        state.write_text(re.sub(r"\ncouplingFlowVelocity[^;]*;", "",
+                                state.read_text()))
     set_controls(case, startFrom="latestTime")
     run("overSedDyMFoam", case, log="log.restart")
     s, r = read_state(free), read_state(case)
-    rise = s["y"][-1] - s["y"][0]
-    difference = abs((r["y"][-1] - s["y"][-1]) / rise)
-    print(f"restart at 0.1 s: end height differs by {difference:.2e} of the rise, "
-          f"{r['t'][-1]} against {s['t'][-1]} s")
     assert abs(r["t"][-1] - s["t"][-1]) < 1e-9
-    assert difference < 1e-6
+    return abs((r["y"][-1] - s["y"][-1]) / (s["y"][-1] - s["y"][0]))
+
+
+def test_freed_cylinder_restart_keeps_the_coupling_state(free, tmp_path):
+    """A restart from 0.1 s restores the coupling's state with the body's
+    (the last acceleration and the slow flow velocity of the medium, in
+    uniform/sixDoFRigidBodyMotionState).  Lost, the flow velocity restarts
+    at zero and the stiffness acts on the whole body velocity at the first
+    step, K v dt = 1.3 times the weight: the end height then differs from
+    the uninterrupted run by 3.0e-3 of the rise (measured), against 7.9e-4
+    with the state restored.  That remainder is the restart's own
+    inexactness of this case, also with writePrecision 17 (a state of the
+    solver that a restart does not restore, not of the body's coupling);
+    the bound lies between the two."""
+    kept = restart_at(free, tmp_path / "kept")
+    lost = restart_at(free, tmp_path / "lost", keep_coupling_state=False)
+    print(f"restart at 0.1 s: end height off by {kept:.2e} of the rise with the "
+          f"coupling state, {lost:.2e} without it")
+    assert kept < 1.5e-3
+    assert lost > 2 * kept
 
 
 @pytest.fixture(scope="module")

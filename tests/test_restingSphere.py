@@ -17,13 +17,15 @@ Checks, from the body state and the forcesSed contributions:
   moved mesh of the last time passes checkMesh;
 - the tutorial's CSV and PNG are written.
 
-The run lasts 1.3 s (165 CPU s): the sphere touches the bed at 0.18 s,
-sinks to its deepest point at 0.23 s and then bobs on the bed like a body
-floating in the mixture of grains and water (which is denser than the
-sphere): up by 16 % of its peak velocity at 0.28 s, 4 % at 0.53 s, 1.3 % at
-0.77 s, a period of 0.26 s (zero crossings of w at 0.227, 0.351, 0.483 s),
-damped by the friction; |w| stays below 1 % of the peak from 0.84 s (0.43 %
-over the last 20 %).  A run of 0.45 s ends inside the second bob (1.3-1.5 %).
+The run lasts 1.3 s (about 165 CPU s) with the real inertia and the
+unrelaxed force (accelerationRelaxation 1, accelerationDamping 1, the
+explicit update: the sphere is heavier than its added mass and the bed is
+soft where it lands): the sphere touches the bed at 0.185 s, sinks to its
+deepest point at 0.228 s and then bobs on the bed like a body floating in
+the mixture of grains and water (which is denser than the sphere): up by
+15 % of its peak velocity before 0.36 s, 3 % before 1.13 s, damped by the
+friction; |w| stays below 1 % of the peak from 0.71 s (0.6 % over the last
+20 %; with the relaxation 0.1 of earlier versions from 0.84 s).
 """
 
 import re
