@@ -233,7 +233,9 @@ public:
             return !faulted();
         }
 
-        //- A body centre outside the bounds of the mesh
+        //- A diverged body (velocity above maxVelocity, an acceleration
+        //- reaching it within one step, not finite) or a body centre
+        //- outside the bounds of the mesh
         bool checkBody
         (
             const point& centre,
