@@ -76,6 +76,15 @@ def replace(rel, old, new):
     return edit
 
 
+def edits(*steps):
+    """Edit: several edits in turn (one mistake that needs more than one
+    file to be made)."""
+    def edit(case):
+        for step in steps:
+            step(case)
+    return edit
+
+
 def remove(rel):
     def edit(case):
         (case / rel).unlink()
@@ -244,6 +253,22 @@ MISTAKES = [
     ("negative rhoObject", "sphere",
      replace(DYNAMIC, "rhoObject       1120;", "rhoObject -1120;"),
      ["dynamicMeshDict", "'rhoObject'", "rhoObject > 0"]),
+    # a body lighter than 1 % of the medium: 1.12 typed for 1120 in the
+    # fluid (970 kg/m3), and 15 kg/m3 in a suspension of alpha 0.55 of
+    # 2500 kg/m3 grains (1.5 % of the fluid's density, 0.83 % of the
+    # medium's 1811 kg/m3: refused only if the grains are counted)
+    ("body density 0.1 % of the fluid", "sphere",
+     replace(DYNAMIC, "rhoObject       1120;", "rhoObject 1.12;"),
+     ["dynamicMeshDict", "'rhoObject'", "rhoObject 1.12", "0.115", "970",
+      "at least 1 %"]),
+    ("body density 0.8 % of the suspension", "sphere",
+     edits(replace(DYNAMIC, "rhoObject       1120;", "rhoObject 15;"),
+           replace("0/alpha.a", "internalField   uniform 0;",
+                   "internalField   uniform 0.55;"),
+           replace("constant/transportProperties", "rho     970;",
+                   "rho     2500;")),
+     ["dynamicMeshDict", "'rhoObject'", "rhoObject 15", "0.828", "1811",
+      "at least 1 %"]),
     ("innerDistance >= outerDistance", "sphere",
      replace(DYNAMIC, "innerDistance   0.005;", "innerDistance 0.05;"),
      ["dynamicMeshDict", "'innerDistance'", "'outerDistance'",

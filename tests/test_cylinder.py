@@ -71,8 +71,8 @@ import pytest
 
 from conftest import run
 from oversed.body import read_state
-from oversed.foam import (latest_time, read_internal, read_labelled_columns,
-                          read_patch_value)
+from oversed.foam import (dictionary_value, latest_time, read_internal,
+                          read_labelled_columns, read_patch_value)
 from smallCases import CYLINDER_TUTORIAL, copy, set_controls, time_dirs
 
 TUTORIAL = CYLINDER_TUTORIAL
@@ -103,10 +103,26 @@ def flow(tmp_path_factory):
 
 
 def allrun_free(static, case, bc, *options):
+    """The neutrally buoyant cylinder freed from the static case."""
     run(f"./Allrun -free -mesh M0 -cylinderBC {bc} -from '{static}' "
-        f"-case '{case}' -endTime 0.25 " + " ".join(options), TUTORIAL,
-        timeout=900)
+        f"-case '{case}' -endTime 0.25 -rhoObject dry " + " ".join(options),
+        TUTORIAL, timeout=900)
     return case
+
+
+def allrun_released(case, *options):
+    """The cylinder free from t = 0 (Allrun -free's default release, the
+    paper's case), Slip, 0.3 s."""
+    run(f"./Allrun -free -mesh M0 -cylinderBC Slip -case '{case}' "
+        "-endTime 0.3 " + " ".join(options), TUTORIAL, timeout=900)
+    return case
+
+
+@pytest.fixture(scope="module")
+def released(tmp_path_factory):
+    root = tmp_path_factory.mktemp("cylinder")
+    return {"heavy": allrun_released(root / "heavy"),
+            "neutral": allrun_released(root / "neutral", "-rhoObject dry")}
 
 
 @pytest.fixture(scope="module")
@@ -130,10 +146,12 @@ def free_noslip(tmp_path_factory):
 
 
 def force_rows(case):
-    """force.dat as {column: time series}, forces per unit length [N/m]."""
+    """force.dat as {column: time series}, forces per unit length [N/m]
+    (Time in s)."""
     forces = read_labelled_columns(
         next(case.glob("postProcessing/forcesCylinder/0/force.dat")))
-    return {name: series / DEPTH for name, series in forces.items()}
+    return {name: series if name == "Time" else series / DEPTH
+            for name, series in forces.items()}
 
 
 def equilibrium(case):
@@ -258,6 +276,53 @@ def test_freed_cylinder_rises_slowly(bc, request):
           f"0.05 s = {vmax:.2e} m/s")
     assert rise > 0.05
     assert vmax < 0.5 * U0
+
+
+def rise_velocity(case, window):
+    """Mean rise velocity [m/s] over a time window (least squares)."""
+    s = read_state(case)
+    inside = (s["t"] >= window[0]) & (s["t"] <= window[1])
+    return np.polyfit(s["t"][inside], s["y"][inside], 1)[0]
+
+
+def test_heavy_intruder_rises_slower_by_its_extra_weight(flow, released):
+    """The paper's intruder (2500 kg/m3, Allrun -free's default) against the
+    neutrally buoyant one (-rhoObject dry, 1496 kg/m3), both free from t = 0
+    in the same flow.  After a release transient of < 0.05 s each rises at
+    a steady velocity v, where the vertical force of the medium balances the
+    weight W = rho g A (per unit length).  Through the yielding packing
+    that force falls with the rise velocity, F(v) = L0 - k v: L0 the lift
+    on the fixed cylinder in the same flow (the `flow` run, which starts
+    from the same state, averaged over the same window 0.1-0.3 s) and k the
+    vertical resistance (lift excess per rise velocity), measured on the
+    neutral run, k = (L0 - W_n)/v_n.  The heavy one then rises at
+
+        v_h = (L0 - W_h)/k = v_n (L0 - W_h)/(L0 - W_n).
+
+    Measured: L0 = 1.91 N/m, W_n = 0.282, W_h = 0.472 N/m, so v_h/v_n =
+    0.883 is predicted and v_h lies within 0.7 % of it.  The bound, 4 %,
+    fails if the body's weight does not enter the update (v_h = v_n, 12 %
+    off) or enters with another mass (e.g. buoyancy counted twice: 13 %
+    off), or if the default intruder is not the heavy one."""
+    window = (0.1, 0.3)
+    heavy, neutral = released["heavy"], released["neutral"]
+    rho = {k: float(dictionary_value(c / "constant" / "dynamicMeshDict",
+                                     "sixDoFRigidBodyMotionCoeffs.rhoObject"))
+           for k, c in released.items()}
+    assert rho["heavy"] == 2500.0
+    assert abs(rho["neutral"] / equilibrium(neutral)["rho_bulk_dry_at_cylinder"]
+               - 1) < 1e-3
+    f = force_rows(flow)
+    inside = (f["Time"] >= window[0]) & (f["Time"] <= window[1])
+    lift = f["total_y"][inside].mean()
+    weight = {k: rho[k] * G * AREA for k in rho}
+    v_h, v_n = rise_velocity(heavy, window), rise_velocity(neutral, window)
+    predicted = v_n * (lift - weight["heavy"]) / (lift - weight["neutral"])
+    print(f"lift of the fixed cylinder {lift:.3f} N/m, weights {weight['neutral']:.3f} / "
+          f"{weight['heavy']:.3f} N/m; rise velocity neutral {v_n:.4e}, heavy {v_h:.4e} "
+          f"m/s, predicted {predicted:.4e} m/s ({v_h / predicted - 1:+.2%})")
+    assert v_n > 0 and v_h > 0
+    assert abs(v_h / predicted - 1) < 0.04
 
 
 def rise_after_release(case, after=0.05):

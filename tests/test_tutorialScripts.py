@@ -73,6 +73,45 @@ def test_cylinder_runs_in_relative_cases(tmp_path):
     assert tutorial_entries(CYLINDER_TUTORIAL) == before
 
 
+def test_cylinder_copied_out_of_the_tree(tmp_path):
+    """OpenFOAM users copy a tutorial and run it elsewhere: the copy's
+    scripts find the project's Python package through etc/bashrc's
+    OVERSED_PROJECT, and the freed cylinder (the default release from t = 0
+    and the heavy intruder) runs its first steps there."""
+    copy = tmp_path / "myCylinder"
+    shutil.copytree(CYLINDER_TUTORIAL, copy,
+                    ignore=shutil.ignore_patterns("runs"))
+    run("./Allrun -free -mesh M0 -endTime 0.008", copy, log="log.allrun",
+        timeout=600)
+    case = copy / "runs" / "M0_Slip_free"
+    log = (copy / "log.allrun").read_text()
+    assert "release start" in log and "rhoObject 2500" in log, log
+    assert float(time_dirs(case)[-1]) > 0.9 * 0.008
+    height = np.loadtxt(case / "cylinderHeight.csv", delimiter=",", skiprows=1)
+    assert height[0, 0] == 0 and len(height) > 2
+
+
+def test_failed_run_reports_and_still_writes_what_it_computed(tmp_path):
+    """A tutorial whose solver stops part-way (here the solution guard of a
+    copy of FallingSphereMorphing with maxVelocity 0.02 m/s, which the
+    falling sphere reaches after about 0.07 s) exits non-zero, prints the
+    end of the solver's log with the fatal message and the log's path, and
+    still writes the table and the plot of the steps it computed."""
+    copy = tmp_path / "sphere"
+    shutil.copytree(SPHERE_TUTORIAL, copy)
+    with open(copy / "system" / "controlDict", "a") as f:
+        f.write("\nsolutionChecks { maxVelocity 0.02; }\n")
+    proc = run("./Allrun -mesh M0", copy, log="log.allrun", check=False,
+               timeout=600)
+    out = proc.stdout
+    assert proc.returncode != 0, out[-3000:]
+    assert "overSedDyMFoam failed" in out and "above maxVelocity 0.02" in out, out[-3000:]
+    assert f"{copy}/log.overSedDyMFoam" in out, out[-3000:]
+    table = np.loadtxt(copy / "fallingSphere.csv", delimiter=",", skiprows=1)
+    assert 0.02 < table[-1, 0] < 0.7 and abs(table[-1, 2]) > 0.015, table[-1]
+    assert (copy / "fallingSphere.png").is_file()
+
+
 def test_cylinder_channel_of_another_length(tmp_path):
     """setMesh -length 40 M0: the channel spans 40 d around the unmoved
     cylinder (x = 0.06375 +- 0.03 m), its side blocks keep the M0 spacing of

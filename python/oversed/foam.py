@@ -107,3 +107,13 @@ def latest_time(case):
     times = [p.name for p in pathlib.Path(case).iterdir()
              if p.is_dir() and re.fullmatch(r"[0-9.eE+-]+", p.name)]
     return max(times, key=float)
+
+
+def dictionary_value(path, entry):
+    """The value of a dictionary entry (dotted path, e.g.
+    sixDoFRigidBodyMotionCoeffs.rhoObject) as OpenFOAM reads it, through
+    foamDictionary (includes and macros expanded); None when absent."""
+    import subprocess
+    out = subprocess.run(["foamDictionary", "-entry", entry, "-value",
+                          str(path)], capture_output=True, text=True)
+    return out.stdout.strip() if out.returncode == 0 else None

@@ -105,23 +105,20 @@ void Foam::functionObjects::forcesSed::readPatches(const dictionary& dict)
 }
 
 
-void Foam::functionObjects::forcesSed::readRhoFluid(const dictionary& dict)
+Foam::scalar Foam::functionObjects::forcesSed::readPhaseDensity
+(
+    const dictionary& dict,
+    const word& key,
+    const word& phase,
+    const scalar deflt
+) const
 {
-    if (dict.found("rhoFluid"))
+    if (dict.found(key))
     {
-        rhoFluid_ = sediment::readPositive(dict, "rhoFluid", dimDensity);
-        return;
+        return sediment::readPositive(dict, key, dimDensity);
     }
 
     const word tpName("transportProperties");
-
-    if (mesh_.foundObject<IOdictionary>(tpName))
-    {
-        const IOdictionary& tp = mesh_.lookupObject<IOdictionary>(tpName);
-        rhoFluid_ = sediment::readPositive(tp.subDict("phaseb"), "rho", dimDensity);
-        return;
-    }
-
     IOobject io
     (
         tpName,
@@ -132,17 +129,66 @@ void Foam::functionObjects::forcesSed::readRhoFluid(const dictionary& dict)
         false
     );
 
-    if (!io.typeHeaderOk<IOdictionary>(true))
+    autoPtr<IOdictionary> tpRead;
+    const dictionary* tp = nullptr;
+    if (mesh_.foundObject<IOdictionary>(tpName))
+    {
+        tp = &mesh_.lookupObject<IOdictionary>(tpName);
+    }
+    else if (io.typeHeaderOk<IOdictionary>(true))
+    {
+        tpRead.reset(new IOdictionary(io));
+        tp = tpRead.get();
+    }
+
+    if (tp && tp->found(phase))
+    {
+        return sediment::readPositive(tp->subDict(phase), "rho", dimDensity);
+    }
+
+    if (deflt < 0)
     {
         FatalIOErrorInFunction(dict)
-            << type() << " " << name() << ": no keyword 'rhoFluid' in "
+            << type() << " " << name() << ": no keyword '" << key << "' in "
             << dict.name() << " and no " << io.objectPath()
-            << " to take phaseb/rho from" << nl
+            << " to take " << phase << "/rho from" << nl
             << exit(FatalIOError);
     }
 
-    const IOdictionary tp(io);
-    rhoFluid_ = sediment::readPositive(tp.subDict("phaseb"), "rho", dimDensity);
+    return deflt;
+}
+
+
+void Foam::functionObjects::forcesSed::readRhoFluid(const dictionary& dict)
+{
+    rhoFluid_ = readPhaseDensity(dict, "rhoFluid", "phaseb", -1);
+    rhoSolid_ = readPhaseDensity(dict, "rhoSolid", "phasea", rhoFluid_);
+}
+
+
+Foam::scalar Foam::functionObjects::forcesSed::mediumDensity() const
+{
+    if (!obr_.foundObject<volScalarField>(alphaName_))
+    {
+        return rhoFluid_;
+    }
+
+    const volScalarField& alpha = obr_.lookupObject<volScalarField>(alphaName_);
+
+    scalar area = 0;
+    scalar rhoArea = 0;
+    for (const label patchi : patchIDs_)
+    {
+        const scalarField& magSf = mesh_.magSf().boundaryField()[patchi];
+        const scalarField& alphap = alpha.boundaryField()[patchi];
+        area += sum(magSf);
+        rhoArea +=
+            sum(magSf*(alphap*rhoSolid_ + (1 - alphap)*rhoFluid_));
+    }
+    reduce(area, sumOp<scalar>());
+    reduce(rhoArea, sumOp<scalar>());
+
+    return area > VSMALL ? rhoArea/area : rhoFluid_;
 }
 
 
@@ -446,9 +492,11 @@ Foam::functionObjects::forcesSed::forcesSed
     patchIDs_(),
     coordSys_(),
     localAxes_(false),
+    rhoSolid_(0),
     rhoFluid_(0),
     mass_(-1),
     rhoObject_(-1),
+    alphaName_("alpha.a"),
     pName_("p_rbgh"),
     pSName_("pS"),
     UaName_("U.a"),
@@ -483,9 +531,11 @@ Foam::functionObjects::forcesSed::forcesSed
     patchIDs_(),
     coordSys_(),
     localAxes_(false),
+    rhoSolid_(0),
     rhoFluid_(0),
     mass_(-1),
     rhoObject_(-1),
+    alphaName_("alpha.a"),
     pName_("p_rbgh"),
     pSName_("pS"),
     UaName_("U.a"),
@@ -542,6 +592,7 @@ bool Foam::functionObjects::forcesSed::read(const dictionary& dict)
 
     readCoordinateSystem(dict);
 
+    dict.readIfPresent("alpha", alphaName_);
     dict.readIfPresent("p", pName_);
     dict.readIfPresent("pS", pSName_);
     dict.readIfPresent("Ua", UaName_);
@@ -574,7 +625,7 @@ bool Foam::functionObjects::forcesSed::read(const dictionary& dict)
             << " (files and log in these local axes)" << nl;
     }
 
-    Log << "    rhoFluid  : " << rhoFluid_ << nl;
+    Log << "    rhoFluid  : " << rhoFluid_ << ", rhoSolid : " << rhoSolid_ << nl;
 
     if (mass_ > 0)
     {

@@ -121,6 +121,7 @@ Usage
         rhoObject       1120;       // or: mass 2.0e-3; (or neither)
         rhoFluid        970;        // default: phaseb/rho of
                                     // constant/transportProperties
+        rhoSolid        2500;       // default: phasea/rho there
 
         // Optional field names
         p               p_rbgh;
@@ -144,6 +145,8 @@ Usage
         rhoObject | Body density [kg/m3], > 0: mass = rhoObject V | no | none
         mass      | Body mass [kg], > 0 (not with rhoObject) | no     | none
         rhoFluid  | Fluid density rho^f [kg/m3], > 0       | no | phaseb/rho
+        rhoSolid  | Sediment density rho^s [kg/m3], > 0 (medium density around the body) | no | phasea/rho, else rhoFluid
+        alpha     | Sediment volume fraction field         | no       | alpha.a
         p         | Excess pore pressure field             | no       | p_rbgh
         pS        | Particle pressure field                | no       | pS
         Ua        | Sediment velocity field                | no       | U.a
@@ -257,6 +260,9 @@ private:
             //- Whether the output is in local axes (rotation not identity)
             bool localAxes_;
 
+            //- Sediment density rho^s (rho^f without a sediment phase)
+            scalar rhoSolid_;
+
             //- Fluid density rho^f
             scalar rhoFluid_;
 
@@ -267,6 +273,7 @@ private:
             scalar rhoObject_;
 
             //- Field names
+            word alphaName_;
             word pName_;
             word pSName_;
             word UaName_;
@@ -325,6 +332,17 @@ private:
 
         //- Read rhoFluid, default phaseb/rho of transportProperties
         void readRhoFluid(const dictionary& dict);
+
+        //- Density of a phase: keyword key of dict, else phase/rho of
+        //- constant/transportProperties; deflt when neither is there and
+        //- deflt >= 0, else FatalIOError
+        scalar readPhaseDensity
+        (
+            const dictionary& dict,
+            const word& key,
+            const word& phase,
+            const scalar deflt
+        ) const;
 
         //- The registered field, FatalError (naming the field, the keyword
         //- and the function object) when missing or wrongly dimensioned
@@ -434,6 +452,11 @@ public:
             {
                 return rhoFluid_;
             }
+
+            //- Density of the medium around the body: the area-weighted
+            //- mean over the body faces of alpha rho^s + (1 - alpha) rho^f
+            //- (rho^f without a registered alpha field)
+            scalar mediumDensity() const;
 
             scalar bodyVolume() const
             {

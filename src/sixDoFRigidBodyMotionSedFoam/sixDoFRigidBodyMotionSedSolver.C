@@ -372,6 +372,37 @@ void Foam::sixDoFRigidBodyMotionSedSolver::calcScale()
 }
 
 
+void Foam::sixDoFRigidBodyMotionSedSolver::checkBodyDensity
+(
+    const scalar m,
+    const scalar V,
+    const scalar rhoMedium
+) const
+{
+    // Buoyancy alone accelerates a body of density rho by (rhoMedium/rho) g
+    const scalar minDensityRatio = 0.01;
+
+    if (V <= VSMALL || m >= minDensityRatio*rhoMedium*V)
+    {
+        return;
+    }
+
+    const dictionary& coeffs = coeffDict();
+    const word key(coeffs.found("rhoObject") ? "rhoObject" : "mass");
+
+    FatalIOErrorInFunction(coeffs)
+        << "'" << key << "' of " << coeffs.name() << ": the body density "
+        << m/V << " kg/m3 (" << key << " " << coeffs.get<scalar>(key)
+        << ") is " << 100*m/(rhoMedium*V) << " % of the density "
+        << rhoMedium << " kg/m3 of the medium around the body" << nl
+        << "    (alpha rho_s + (1 - alpha) rho_f on its patches)." << nl
+        << "    valid: at least " << 100*minDensityRatio << " % (lighter, "
+        << "the buoyancy alone accelerates it by more than "
+        << 1/minDensityRatio << " g; e.g. 1.12 typed for 1120 kg/m3?)" << nl
+        << exit(FatalIOError);
+}
+
+
 Foam::vector Foam::sixDoFRigidBodyMotionSedSolver::gravity() const
 {
     const Time& runTime = mesh().time();
@@ -490,6 +521,7 @@ Foam::sixDoFRigidBodyMotionSedSolver::sixDoFRigidBodyMotionSedSolver
     stateToWrite_(false),
     restoredStepStart_(false),
     restarted_(restartStateFound(mesh)),
+    densityChecked_(false),
     addedMassCoefficient_
     (
         coeffDict().found("addedMassCoefficient")
@@ -599,6 +631,12 @@ void Foam::sixDoFRigidBodyMotionSedSolver::solve()
 
         F += forces.forceTotal();
         M += forces.momentTotal();
+
+        if (!densityChecked_)
+        {
+            checkBodyDensity(m, forces.bodyVolume(), forces.mediumDensity());
+            densityChecked_ = true;
+        }
 
         addedMass = addedMassCoefficient_*forces.rhoFluid()*forces.bodyVolume();
     }

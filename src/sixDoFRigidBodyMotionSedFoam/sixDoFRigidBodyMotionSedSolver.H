@@ -103,8 +103,8 @@ Usage
         patches        | Body patches, must exist                 | yes      |
         innerDistance  | Rigid-motion distance from the body, >= 0 | yes     |
         outerDistance  | Distance where the motion vanishes, > innerDistance | yes |
-        mass           | Real body mass [kg], > 0                 | or rhoObject |
-        rhoObject      | Body density [kg/m3], > 0: mass = rhoObject V of the patch-enclosed volume | or mass |
+        mass           | Real body mass [kg], > 0, at least 1 % of the medium's mass in V | or rhoObject |
+        rhoObject      | Body density [kg/m3], > 0 and at least 1 % of the medium's (alpha rho_s + (1 - alpha) rho_f on the body): mass = rhoObject V of the patch-enclosed volume | or mass |
         momentOfInertia | Principal moments [kg m2], > 0          | yes, unless rhoObject | from geometry
         centreOfMass   | Initial centre of mass                   | yes, unless rhoObject | centroid
         test           | Gravity only, no surface forces          | no       | false
@@ -115,6 +115,11 @@ Usage
         implicitCoupling | Implicit coupling with the medium's stiffness and damping (implicitBodyCoupling.H) | no | off
         rho, rhoInf    | Stock keys of kinematic solvers: ignored (the pressures are dynamic) | no |
     \endtable
+    A body less dense than 1 % of the medium around it (alpha rho_s +
+    (1 - alpha) rho_f on its patches, forcesSed::mediumDensity) is a
+    FatalIOError at the first body update: the buoyancy alone would
+    accelerate it by more than 100 g (e.g. 1.12 typed for 1120 kg/m3).
+
     Light bodies: with addedMassCoefficient C_a > 0 the body update solves
     (m + A) a = F + A a* with A = C_a rho_f V and a* the acceleration of the
     last update, instead of m a = F (Eq. 23).  Both sides carry the same
@@ -214,6 +219,10 @@ class sixDoFRigidBodyMotionSedSolver
         //- The motion state was read from uniform/ (a restart)
         bool restarted_;
 
+        //- Whether the body density has been checked against the medium's
+        //- (at the first body update, when the fields exist)
+        bool densityChecked_;
+
         //- Added-mass coefficient C_a of the coupled body update
         scalar addedMassCoefficient_;
 
@@ -239,6 +248,15 @@ class sixDoFRigidBodyMotionSedSolver
 
         //- Gravity: registered g, else the coefficient g, else zero
         vector gravity() const;
+
+        //- FatalIOError when the body (mass m, volume V) is less dense than
+        //- 1 % of the medium around it (density rhoMedium)
+        void checkBodyDensity
+        (
+            const scalar m,
+            const scalar V,
+            const scalar rhoMedium
+        ) const;
 
         //- Append the state of the last finished call to state.dat
         void writeState();

@@ -29,6 +29,11 @@ FAR = 4 * RADIUS                              # |x - x_c| beyond 2 D
 X_CYLINDER = 0.06375
 TABLE3_LENGTH = 85
 CONDITIONS = ("Slip", "NoSlip")
+# The studies of this directory (channel length, nu_max, coupling) free the
+# neutrally buoyant intruder (Allrun -rhoObject dry) from the static case, as
+# the DEM's earlier freed phases (rhoCyl=bulk release=fixedEnd) did
+NEUTRAL = "dry"
+NEUTRAL_DEM = "fixedEnd_rhobulk"
 
 
 def wall_stress(theta_deg, sigma_n, sigma_t):
@@ -97,7 +102,7 @@ def dem_rows():
         fz = np.array([x["Fz_per_span"] for x in fixed])
         excess = np.array([x["Fz_per_span"] - x["phiBulk"] * RHO_S * G * AREA
                            for x in fixed])
-        heights = dem.heights(cases)
+        heights = dem.heights(cases, NEUTRAL_DEM)
         rises = np.array([dz[-1] for _, _, dz in heights])
         peaks = np.array([x["peak_sigmaN_over_rhogd"] for x in fixed])
         walls = np.array([wall_stress(st["theta_deg"], st["sigmaN_over_rhogd"],

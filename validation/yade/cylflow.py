@@ -12,8 +12,11 @@ Phases (each resumes from its own checkpoint if one exists, and is skipped when 
     fixed   : base (and every grain, as initial condition) set to u0 in x, cylinder fixed; start-up
               of tStartup s, then time averaging over tFixed s: sigma_N(theta), force, fields, profile
     freed   : cylinder free in z only (x, y and rotations blocked), density rhoCyl, tFreed s:
-              centre height vs time
-    all     : prepare, fixed, freed in sequence
+              centre height vs time.  release=start (default, the paper's case): released at the
+              start of the driving, from the prepared packing with the same initial conditions as
+              the fixed phase; release=fixedEnd: released from the end of the fixed phase.
+              Outputs and states are named after the variant freed_<release>_rho<rhoCyl>
+    all     : prepare, fixed, freed in sequence (prepare, freed, fixed with release=start)
 
 Coordinates: x = flow direction (periodic, length L), y = span (periodic, width W),
 z = vertical (gravity -z). z = 0 is the top of the base lattice; the bed (lid included) fills
@@ -22,7 +25,7 @@ Angle theta on the cylinder: theta = 0 at the upstream stagnation point (x < x_c
 incoming flow), theta > 0 towards the bottom, theta = +-180 at the downstream point,
 theta = -90 on top (paper Fig. 9 convention: the "upper back" part is -180 < theta < -90).
 """
-import sys, os, math, time, json
+import sys, os, math, time, json, shutil
 import numpy as np
 from yade import pack, utils
 
@@ -30,7 +33,7 @@ from yade import pack, utils
 DEFAULTS = dict(
     phase='all',          # prepare | fixed | freed | all
     seed=1,               # random packing (makeCloud seed)
-    L=40.0,               # domain length (flow direction, periodic) [d]; paper: 100
+    L=100.0,              # domain length (flow direction, periodic) [d]; paper (Table 3): 100
     W=7.0,                # spanwise period [d] (>= 7: the 3.3 d sphere-chain must be < W/2)
     H=39.0,               # bed depth incl. lid [d]
     d=1.5e-3,             # grain diameter [m]
@@ -57,8 +60,10 @@ DEFAULTS = dict(
     unbSettle=0.02,       # unbalanced-force criterion for settling
     tStartup=1.0,         # fixed phase: start-up before averaging [s]
     tFixed=2.0,           # fixed phase: averaging window [s]
-    tFreed=6.0,           # freed phase duration [s]
-    rhoCyl='bulk',        # cylinder density: number [kg/m3] or 'bulk' (= phi_bulk*rho, neutrally buoyant)
+    tFreed=8.0,           # freed phase duration [s] (paper Fig. 10: 0-8 s)
+    rhoCyl=2500.0,        # cylinder density: number [kg/m3] or 'bulk' (= phi_bulk*rho, neutrally buoyant);
+                          # 2500: the paper's case file (mass (2500 - 50) pi R^2 0.01 m, see README)
+    release='start',      # start: freed at the start of the driving (paper's case) | fixedEnd: after the fixed phase
     nBins=36,             # angular bins on the cylinder
     statEvery=10,         # steps between samples of cylinder contacts
     outEvery=0.01,        # time-series output interval [s]
@@ -82,6 +87,8 @@ def parse_args(argv):
         dv = P[k]
         if k == 'rhoCyl':
             P[k] = v if v == 'bulk' else float(v)
+            if v != 'bulk' and not P[k] > 0:
+                raise SystemExit('rhoCyl=%s: the cylinder density must be > 0 kg/m3 or bulk' % v)
         elif isinstance(dv, bool):
             P[k] = v.lower() in ('1', 'true', 'yes')
         elif isinstance(dv, int):
@@ -90,6 +97,8 @@ def parse_args(argv):
             P[k] = float(v)
         else:
             P[k] = v
+    if P['release'] not in ('start', 'fixedEnd'):
+        raise SystemExit('release=%s: valid values are start, fixedEnd' % P['release'])
     return P
 
 
@@ -102,6 +111,7 @@ HERE = P.outDir or os.path.dirname(os.path.abspath(sys.argv[0]))
 CASE = 'L%g_W%g_s%d%s' % (P.L, P.W, P.seed, ('_' + P.tag) if P.tag else '')
 RES = os.path.join(HERE, 'results', CASE)
 ST = os.path.join(HERE, 'states', CASE)
+FREED = 'freed_%s_rho%s' % (P.release, P.rhoCyl if P.rhoCyl == 'bulk' else '%g' % P.rhoCyl)
 os.makedirs(RES, exist_ok=True)
 os.makedirs(ST, exist_ok=True)
 
@@ -455,27 +465,82 @@ def write_csv(path, header, rows, fmt='%.6g'):
 
 
 # ----------------------------------------------------------------------------------- flow phases
+def start_driving(m):
+    """Initial conditions of the flow (paper Sec. 4.4: the bottom plate at u0 and the initial
+    velocity u0): base at u0, lid by its mode, every free grain at u0 when initVel."""
+    u = Vector3(P.u0, 0, 0)
+    for i in m['base']:
+        O.bodies[i].state.vel = u
+    lidb = O.bodies[m['lid']]
+    if P.lid == 'free':
+        lidb.state.blockedDOFs = 'yXYZ'
+        lidb.state.vel = u if P.initVel else Vector3(0, 0, 0)
+    elif P.lid == 'drive':
+        lidb.state.blockedDOFs = 'xyXYZ'
+        lidb.state.vel = u
+    elif P.lid == 'fixed':
+        lidb.state.blockedDOFs = 'xyXYZ'
+        lidb.state.vel = Vector3(0, 0, 0)
+    else:
+        raise SystemExit('lid must be free, drive or fixed')
+    if P.initVel:
+        skip = set(m['cylMembers']) | set(m['base'])
+        for b in O.bodies:
+            if b.dynamic and not b.isClump and not b.isClumpMember and b.id not in skip:
+                b.state.vel = u
+
+
+def free_cylinder(m):
+    """Release the cylinder: vertical translation only (the paper's case constrains it to a
+    vertical line; its rotation is held by a moment of inertia 1e12 times the real one), mass
+    rho_c pi R^2 W (the clump builder's sum over overlapping members is wrong)."""
+    cb = O.bodies[m['cylClump']]
+    rc = m['phiBulk'] * P.rho if P.rhoCyl == 'bulk' else float(P.rhoCyl)
+    mass = rc * math.pi * R ** 2 * Ly
+    cb.state.mass = mass
+    cb.state.inertia = Vector3(mass * (3 * R ** 2 + Ly ** 2) / 12, mass * R ** 2 / 2, mass * (3 * R ** 2 + Ly ** 2) / 12)
+    cb.state.vel = Vector3(0, 0, 0)
+    cb.state.angVel = Vector3(0, 0, 0)
+    cb.state.blockedDOFs = 'xyXYZ'
+    m['rhoCyl'] = rc
+    m['cylMass'] = mass
+    m['cylZ0'] = cb.state.pos[2]
+    log('freed: cylinder density %.1f kg/m3 (%s), mass %.4e kg, weight per length %.4f N/m, release %s'
+        % (rc, P.rhoCyl, mass, mass * P.g / Ly, P.release))
+
+
 def run_flow(name, T, accumulate_from, freed):
-    """Generic loop for the fixed and freed phases, with checkpoint/resume."""
-    src = os.path.join(ST, 'prepared.yade.gz' if name == 'fixed' else 'fixed_end.yade.gz')
+    """Generic loop for the fixed and freed phases, with checkpoint/resume. A phase is done when
+    results/<case>/phase_<name>_done.json says so (its end state may have been deleted)."""
+    fromPrepared = (not freed) or P.release == 'start'
+    src = os.path.join(ST, 'prepared.yade.gz' if fromPrepared else 'fixed_end.yade.gz')
     end = os.path.join(ST, name + '_end.yade.gz')
     endacc = os.path.join(ST, name + '_end.npz')
     ck, ckacc = os.path.join(ST, name + '_ckpt.yade.gz'), os.path.join(ST, name + '_ckpt.npz')
+    donef = os.path.join(RES, 'phase_%s_done.json' % name)
+    # a checkpoint committed to resume a phase in a later session (resume/<case>/, see README)
+    for f in (ck, ckacc):
+        committed = os.path.join(HERE, 'resume', CASE, os.path.basename(f))
+        if not os.path.exists(donef) and not os.path.exists(f) and os.path.exists(committed):
+            shutil.copy(committed, f)
+            log('%s: checkpoint %s taken from %s' % (name, os.path.basename(f), committed))
     xg, zg, zp = field_grids()
     acc = Acc(P.nBins, len(xg), len(zg), len(zp))
     w0, c0 = time.time(), time.process_time()
     resume = None
     if os.path.exists(ck) and os.path.exists(ckacc):
         resume = (ck, ckacc, 'checkpoint')
-    elif os.path.exists(end):
+    elif os.path.exists(donef):
         # finished phase: skipped, unless a longer duration is asked (then it is continued)
-        done = float(json.load(open(os.path.join(RES, 'phase_%s_done.json' % name)))['T']) \
-            if os.path.exists(os.path.join(RES, 'phase_%s_done.json' % name)) else T
-        if T <= done + 1e-9 or not os.path.exists(endacc):
-            log('%s: %s exists (%.3f s), skipped' % (name, end, done))
+        done = float(json.load(open(donef))['T'])
+        if T <= done + 1e-9:
+            log('%s: finished (%.3f s), skipped' % (name, done))
             return
+        if not (os.path.exists(end) and os.path.exists(endacc)):
+            raise SystemExit('%s: cannot continue from %.3f s to %.3f s: its end state %s is missing'
+                             % (name, done, T, end))
         resume = (end, endacc, 'end state (continued from %.3f s to %.3f s)' % (done, T))
-        if name == 'fixed' and os.path.exists(os.path.join(ST, 'freed_end.yade.gz')):
+        if name == 'fixed' and P.release == 'fixedEnd' and os.path.exists(os.path.join(ST, FREED + '_end.yade.gz')):
             log('WARNING: fixed phase extended although the freed phase already ran from the old fixed_end')
     if resume:
         O.load(resume[0])
@@ -494,41 +559,10 @@ def run_flow(name, T, accumulate_from, freed):
         m[name + 'T0'] = t0
         nw = newton()
         nw.damping = P.dampFlow
-        if name == 'fixed':
-            u = Vector3(P.u0, 0, 0)
-            for i in m['base']:
-                O.bodies[i].state.vel = u
-            lidb = O.bodies[m['lid']]
-            if P.lid == 'free':
-                lidb.state.blockedDOFs = 'yXYZ'
-                lidb.state.vel = u if P.initVel else Vector3(0, 0, 0)
-            elif P.lid == 'drive':
-                lidb.state.blockedDOFs = 'xyXYZ'
-                lidb.state.vel = u
-            elif P.lid == 'fixed':
-                lidb.state.blockedDOFs = 'xyXYZ'
-                lidb.state.vel = Vector3(0, 0, 0)
-            else:
-                raise SystemExit('lid must be free, drive or fixed')
-            if P.initVel:
-                skip = set(m['cylMembers']) | set(m['base'])
-                for b in O.bodies:
-                    if b.dynamic and not b.isClump and not b.isClumpMember and b.id not in skip:
-                        b.state.vel = u
-        else:
-            cb = O.bodies[m['cylClump']]
-            rc = m['phiBulk'] * P.rho if P.rhoCyl == 'bulk' else float(P.rhoCyl)
-            mass = rc * math.pi * R ** 2 * Ly
-            cb.state.mass = mass
-            cb.state.inertia = Vector3(mass * (3 * R ** 2 + Ly ** 2) / 12, mass * R ** 2 / 2, mass * (3 * R ** 2 + Ly ** 2) / 12)
-            cb.state.vel = Vector3(0, 0, 0)
-            cb.state.angVel = Vector3(0, 0, 0)
-            cb.state.blockedDOFs = 'xyXYZ'            # only vertical translation is free
-            m['rhoCyl'] = rc
-            m['cylMass'] = mass
-            m['cylZ0'] = cb.state.pos[2]
-            log('freed: cylinder density %.1f kg/m3 (%s), mass %.4e kg, weight per length %.4f N/m'
-                % (rc, P.rhoCyl, mass, mass * P.g / Ly))
+        if fromPrepared:
+            start_driving(m)
+        if freed:
+            free_cylinder(m)
         set_meta(m)
         log('%s: start from %s at t=%.3f s, lid mode %s, damping %g' % (name, os.path.basename(src), t0, P.lid, P.dampFlow))
         with open(os.path.join(RES, 'params_%s.json' % name), 'w') as f:
@@ -595,8 +629,8 @@ def run_flow(name, T, accumulate_from, freed):
 def flush_outputs(name, acc, m, partial):
     hdr = ['t_s', 'Fx_N', 'Fy_N', 'Fz_N', 'Fx_per_span_Npm', 'Fz_per_span_Npm',
            'dz_cyl_d', 'vz_cyl_mps', 'vx_lid_mps', 'dz_lid_d', 'mean_ux_grains_over_u0']
-    if name == 'freed':
-        write_csv(os.path.join(RES, 'cyl_height.csv'), hdr, acc.rows)
+    if name.startswith('freed'):
+        write_csv(os.path.join(RES, 'cyl_height_%s.csv' % name[len('freed_'):]), hdr, acc.rows)
         return
     write_csv(os.path.join(RES, 'force_fixed.csv'), hdr, acc.rows)
     if acc.nS == 0:
@@ -643,14 +677,16 @@ def flush_outputs(name, acc, m, partial):
 
 # ----------------------------------------------------------------------------------- main
 log('cylflow.py %s: %s' % (CASE, ' '.join(sys.argv[1:])))
-phases = ['prepare', 'fixed', 'freed'] if P.phase == 'all' else [P.phase]
+# released at the start of the driving, the freed phase does not need the fixed one: it runs first
+allPhases = ['prepare', 'freed', 'fixed'] if P.release == 'start' else ['prepare', 'fixed', 'freed']
+phases = allPhases if P.phase == 'all' else [P.phase]
 for ph in phases:
     if ph == 'prepare':
         prepare()
     elif ph == 'fixed':
         run_flow('fixed', P.tStartup + P.tFixed, P.tStartup, freed=False)
     elif ph == 'freed':
-        run_flow('freed', P.tFreed, 0.0, freed=True)
+        run_flow(FREED, P.tFreed, 0.0, freed=True)
     else:
         raise SystemExit('unknown phase ' + ph)
 log('done: %s' % ', '.join(phases))

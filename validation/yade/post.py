@@ -1,12 +1,17 @@
 #!/usr/bin/python3
 """Post-processing of the YADE cylinder runs (validation/yade/results/<case>/).
 
-    /usr/bin/python3 validation/yade/post.py [resultsDir] [--bins N]
+    /usr/bin/python3 validation/yade/post.py [resultsDir] [--bins N] [--freed VARIANT] [--partial]
+
+--freed selects the freed-phase variant <release>_rho<rhoCyl> of cylflow.py (default start_rho2500,
+the paper's case; the earlier runs are fixedEnd_rhobulk); --partial lets freed phases that have
+not finished (a partial cyl_height_<variant>.csv, written at every checkpoint) into the height
+statistics, over the time that all of them cover.
 
 Groups the cases by everything but the seed (e.g. L20_W7, L40_W7) and writes, in
 <resultsDir>/summary/:
   stress_theta_<group>.csv   mean and RMS spread over seeds of sigma_N/(rho g d) and sigma_T, per seed columns
-  height_<group>.csv         cylinder height (dz/d) vs time: mean, RMS spread, per seed
+  height_<group>_<variant>.csv  cylinder height vs time in d and in D: mean, RMS spread, per seed
   summary.csv / summary.md   per case and per group (n packings with a finished fixed phase, n_freed of them
                              with a finished freed phase, which alone enter the height statistics):
                              peak sigma_N and its angle, mean forces, final height,
@@ -28,11 +33,15 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..', '..', 'python'))
 from oversed.friction import effective_friction, friction_by_inertial_number, mu_of_I  # noqa: E402
 
-args = [a for a in sys.argv[1:] if not a.startswith('--')]
-RES = os.path.abspath(args[0]) if args else os.path.join(HERE, 'results')
-REBIN = None
-if '--bins' in sys.argv:
-    REBIN = int(sys.argv[sys.argv.index('--bins') + 1])
+import argparse  # noqa: E402
+parser = argparse.ArgumentParser(description='Post-processing of the YADE cylinder runs')
+parser.add_argument('results', nargs='?', default=os.path.join(HERE, 'results'))
+parser.add_argument('--bins', type=int, default=None, help='re-bin sigma_N(theta) to N bins')
+parser.add_argument('--freed', default='start_rho2500', help='freed-phase variant <release>_rho<rhoCyl>')
+parser.add_argument('--partial', action='store_true', help='also unfinished freed phases')
+opts = parser.parse_args()
+RES = os.path.abspath(opts.results)
+REBIN, FREED, PARTIAL = opts.bins, opts.freed, opts.partial
 OUT = os.path.join(RES, 'summary')
 os.makedirs(OUT, exist_ok=True)
 
@@ -62,19 +71,24 @@ for dd in sorted(glob.glob(os.path.join(RES, '*', ''))):
     m = re.match(r'L([\d.]+)_W([\d.]+)_s(\d+)(_.*)?$', name)
     if not m:
         continue
-    if not os.path.exists(os.path.join(dd, 'phase_fixed_done.json')):
-        print('skipped %s: its fixed phase has not finished (partial averages)' % name)
+    fixedDone = os.path.exists(os.path.join(dd, 'phase_fixed_done.json'))
+    freedDone = os.path.exists(os.path.join(dd, 'phase_freed_%s_done.json' % FREED))
+    heightFile = os.path.join(dd, 'cyl_height_%s.csv' % FREED)
+    if not fixedDone and not (freedDone or (PARTIAL and os.path.exists(heightFile))):
+        print('skipped %s: neither its fixed phase nor its freed phase %s has finished' % (name, FREED))
         continue
     group = 'L%s_W%s%s' % (m.group(1), m.group(2), m.group(4) or '')
     c = dict(name=name, group=group, L=float(m.group(1)), W=float(m.group(2)), seed=int(m.group(3)), dir=dd)
-    c['stress'] = read_csv(os.path.join(dd, 'stress_theta.csv'))
-    # a running freed phase has a partial cyl_height.csv
-    c['height'] = read_csv(os.path.join(dd, 'cyl_height.csv')) \
-        if os.path.exists(os.path.join(dd, 'phase_freed_done.json')) else None
-    c['force'] = read_csv(os.path.join(dd, 'force_fixed.csv'))
-    c['profile'] = read_csv(os.path.join(dd, 'profile_fixed.csv'))
-    c['fields'] = read_csv(os.path.join(dd, 'fields_fixed.csv'))
-    for k, f in (('sumfix', 'summary_fixed.json'), ('pfix', 'params_fixed.json'), ('pfree', 'params_freed.json')):
+    fixedFile = lambda f: os.path.join(dd, f) if fixedDone else ''
+    c['stress'] = read_csv(fixedFile('stress_theta.csv'))
+    # a running freed phase has a partial cyl_height_<variant>.csv
+    c['height'] = read_csv(heightFile) if freedDone or PARTIAL else None
+    c['heightPartial'] = not freedDone
+    c['force'] = read_csv(fixedFile('force_fixed.csv'))
+    c['profile'] = read_csv(fixedFile('profile_fixed.csv'))
+    c['fields'] = read_csv(fixedFile('fields_fixed.csv'))
+    for k, f in (('sumfix', 'summary_fixed.json'), ('pfix', 'params_fixed.json'),
+                 ('pfree', 'params_freed_%s.json' % FREED)):
         p = os.path.join(dd, f)
         c[k] = json.load(open(p)) if os.path.exists(p) else None
     tp = os.path.join(dd, 'timing.csv')
@@ -183,13 +197,17 @@ for gi, g in enumerate(groups):
         Z = np.array([np.interp(tg, np.r_[0, c['height']['t_s']], np.r_[0, c['height']['dz_cyl_d']]) for c in hs])
         zm, zs = Z.mean(0), rms_spread(Z)
         hm_end, hs_end = zm[-1], zs[-1]
-        hdr = ['t_s', 'dz_mean_d', 'dz_rms_spread_d'] + ['dz_s%d_d' % c['seed'] for c in hs]
-        np.savetxt(os.path.join(OUT, 'height_%s.csv' % g), np.c_[tg, zm, zs, Z.T], delimiter=',',
+        DOverd = hs[0]['pfree']['params']['DOverd'] if hs[0]['pfree'] else 3.3
+        hdr = ['t_s', 'dz_mean_d', 'dz_rms_spread_d', 'dz_mean_D', 'dz_rms_spread_D'] + \
+              ['dz_s%d_d' % c['seed'] for c in hs]
+        np.savetxt(os.path.join(OUT, 'height_%s_%s.csv' % (g, FREED)),
+                   np.c_[tg, zm, zs, zm / DOverd, zs / DOverd, Z.T], delimiter=',',
                    header=','.join(hdr), comments='', fmt='%.5g')
         for c, z in zip(hs, Z):
             axH.plot(tg, z, color=col, lw=0.6, alpha=0.6)
             c['dzEnd'] = z[-1]
-        axH.plot(tg, zm, color=col, lw=2, label='%s mean of %d' % (g, len(hs)))
+        nPart = sum(c['heightPartial'] for c in hs)
+        axH.plot(tg, zm, color=col, lw=2, label='%s mean of %d%s' % (g, len(hs), ' (%d unfinished)' % nPart if nPart else ''))
         axH.fill_between(tg, zm - zs, zm + zs, color=col, alpha=0.15)
     # ---------------------------------------------------------------- per case rows
     for c in cs:
@@ -202,7 +220,7 @@ for gi, g in enumerate(groups):
         simall = sum(v['sim'] for v in tm.values())
         wall = sum(v['wall'] for v in tm.values())
         cpu = sum(v['cpu'] for v in tm.values())
-        flow = [v for k, v in tm.items() if k in ('fixed', 'freed')]
+        flow = [v for k, v in tm.items() if k == 'fixed' or k.startswith('freed')]
         fsim = sum(v['sim'] for v in flow)
         rows.append([c['name'], g, c['seed'], c.get('peak', float('nan')), c.get('peakTheta', float('nan')),
                      sf.get('Fx_per_span', float('nan')), sf.get('Fz_per_span', float('nan')),
@@ -230,12 +248,13 @@ axS.grid(alpha=0.3)
 axS.legend(fontsize=7)
 figS.tight_layout()
 figS.savefig(os.path.join(OUT, 'fig_stress_theta.png'), dpi=130)
+axH.set_title('freed phase %s' % FREED, fontsize=9)
 axH.set_xlabel('t after release [s]')
 axH.set_ylabel(r'$(z_c - z_{c,0})/d$')
 axH.grid(alpha=0.3)
 axH.legend(fontsize=7)
 figH.tight_layout()
-figH.savefig(os.path.join(OUT, 'fig_height.png'), dpi=130)
+figH.savefig(os.path.join(OUT, 'fig_height_%s.png' % FREED), dpi=130)
 
 # ------------------------------------------------------------------------ force time series, profiles
 fig, ax = plt.subplots(2, 1, figsize=(7.5, 6), sharex=True)

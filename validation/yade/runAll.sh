@@ -1,14 +1,14 @@
 #!/bin/bash
 # Production driver for the YADE cylinder reference (paper Sec. 4.4).
 # Runs, one after another (never two YADE processes at once), for every domain length in LS and
-# every seed in SEEDS: prepare -> fixed -> freed  (cylflow.py phase=all), then the post-processing.
+# every seed in SEEDS: cylflow.py phase=all (prepare, freed, fixed), then the post-processing.
 #
 #   cd /work/main && mkdir -p validation/yade/results && nohup validation/yade/runAll.sh > validation/yade/results/runAll.out 2>&1 &
 #
 # Environment overrides (defaults in brackets):
-#   LS      domain lengths in grain diameters      ["20 40"]
+#   LS      domain lengths in grain diameters      ["100", the paper's]
 #   SEEDS   random packings                        ["1 2 3 4"]
-#   EXTRA   extra key=value for cylflow.py          [""]   e.g. EXTRA="tFreed=8 rhoCyl=2500 tag=rho2500"
+#   EXTRA   extra key=value for cylflow.py          [""]   e.g. EXTRA="rhoCyl=bulk release=fixedEnd tFreed=6"
 #   YADE    YADE executable                         [yade]
 #   THREADS YADE threads (-j): 1 is bit-for-bit repeatable, 2 uses both cores of this machine [1]
 #   OUTDIR  where results/ and states/ are written  [this directory]
@@ -16,7 +16,7 @@
 # interrupted phase restarts from its last checkpoint (states/<case>/<phase>_ckpt.yade.gz).
 set -u
 HERE=$(cd "$(dirname "$0")" && pwd)
-LS=${LS:-"20 40"}
+LS=${LS:-"100"}
 SEEDS=${SEEDS:-"1 2 3 4"}
 EXTRA=${EXTRA:-""}
 YADE=${YADE:-yade}

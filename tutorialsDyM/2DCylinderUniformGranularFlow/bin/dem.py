@@ -9,12 +9,15 @@ grain diameters.
 """
 
 import csv
+import os
 import pathlib
 import re
 
 import numpy as np
 
-RESULTS = pathlib.Path(__file__).resolve().parents[3] / "validation" / "yade" / "results"
+RESULTS = (pathlib.Path(os.environ.get("OVERSED_PROJECT",
+                                       pathlib.Path(__file__).resolve().parents[3]))
+           / "validation" / "yade" / "results")
 CASE_RE = re.compile(r"^(L[0-9.]+_W[0-9.]+)_s(\d+)(_.*)?$")
 
 
@@ -33,15 +36,44 @@ def group_length(group):
     return float(re.match(r"L([0-9.]+)", group).group(1))
 
 
+def freed_variant(release, rho_object, rho_bulk):
+    """Name <release>_rho<rhoCyl> of the DEM's freed phase that matches a
+    continuum run released at "start" or "fixedEnd" (the end of a static
+    stage) with body density rho_object [kg/m3]: rho2500 for the grains'
+    density, rhobulk for the dry bulk density rho_bulk of the packing
+    (within 1 %), None for any other density (no DEM run to compare)."""
+    if abs(rho_object - 2500.0) < 0.5:
+        return f"{release}_rho2500"
+    if abs(rho_object / rho_bulk - 1) < 0.01:
+        return f"{release}_rhobulk"
+    return None
+
+
+def case_variant(case, t0):
+    """freed_variant of a continuum freed-cylinder case whose body state
+    starts at time t0 (0: released at the start of the driving)."""
+    import json
+    from oversed.foam import dictionary_value
+    case = pathlib.Path(case)
+    rho_object = float(dictionary_value(case / "constant" / "dynamicMeshDict",
+                                        "sixDoFRigidBodyMotionCoeffs.rhoObject"))
+    rho_bulk = json.loads((case / "equilibrium.json").read_text())[
+        "rho_bulk_dry_at_cylinder"]
+    return freed_variant("start" if t0 < 1e-3 else "fixedEnd", rho_object,
+                         rho_bulk), rho_object
+
+
 def groups(results=RESULTS, need="stress_theta.csv"):
     """{group: [case directories having the file need]}, sorted by L.  Only
-    cases whose phase that writes need has finished count (cyl_height.csv:
-    the freed phase, the other files: the fixed phase); a running or
-    interrupted phase writes partial averages."""
+    cases whose phase that writes need has finished count
+    (cyl_height_<variant>.csv: the freed phase of that variant, the other
+    files: the fixed phase); a running or interrupted phase writes partial
+    averages."""
     out = {}
     if not pathlib.Path(results).is_dir():
         return out
-    phase = "freed" if need == "cyl_height.csv" else "fixed"
+    phase = ("freed_" + need[len("cyl_height_"):-len(".csv")]
+             if need.startswith("cyl_height_") else "fixed")
     for d in sorted(pathlib.Path(results).iterdir()):
         m = CASE_RE.match(d.name)
         if (m and (d / need).is_file()
@@ -58,13 +90,14 @@ def stress_theta(cases):
     return theta, sig.mean(axis=0), sig
 
 
-def heights(cases):
-    """[(case name, t [s], dz/d)] of the finished freed phases among the
-    cases (a running one has a partial cyl_height.csv)."""
+def heights(cases, variant):
+    """[(case name, t [s], dz/d)] of the finished freed phases of a variant
+    (freed_variant) among the cases (a running one has a partial
+    cyl_height_<variant>.csv)."""
     out = []
     for c in cases:
-        f = c / "cyl_height.csv"
-        if f.is_file() and (c / "phase_freed_done.json").is_file():
+        f = c / f"cyl_height_{variant}.csv"
+        if f.is_file() and (c / f"phase_freed_{variant}_done.json").is_file():
             h = read_csv(f)
             if len(h["t_s"]):
                 out.append((c.name, h["t_s"], h["dz_cyl_d"]))
