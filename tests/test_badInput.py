@@ -371,17 +371,18 @@ sixDoFRigidBodyMotionCoeffs
 
 @pytest.fixture(scope="module")
 def overset(tmp_path_factory):
-    """The M0/M0 overset mesh built by the tutorial's Allrun.pre (skipped
-    if that does not work) with the sphere's material properties."""
+    """The M0/M0 overset mesh built by the tutorial's Allrun.pre (which
+    must work: it is the tutorial's own mesh step) with the sphere's
+    material properties."""
     case = tmp_path_factory.mktemp("overset") / "overset"
     (case / "system").mkdir(parents=True)
     for name in ("controlDict", "fvSchemes", "fvSolution"):
         shutil.copy(OVERSET_TUTORIAL / "system" / name, case / "system")
     proc = run(f"./Allrun.pre -case '{case}' M0 M0", OVERSET_TUTORIAL,
                check=False, timeout=300)
-    if proc.returncode != 0 or not (case / "0" / "zoneID").is_file():
-        pytest.skip("the overset mesh (tutorialsDyM/FallingSphereOverset/"
-                    f"Allrun.pre) does not build:\n{proc.stdout[-1000:]}")
+    assert proc.returncode == 0 and (case / "0" / "zoneID").is_file(), \
+        ("the overset mesh (tutorialsDyM/FallingSphereOverset/Allrun.pre) "
+         f"does not build:\n{proc.stdout[-1000:]}")
     for name in ("g", "transportProperties", "ppProperties",
                  "interfacialProperties", "granularRheologyProperties"):
         shutil.copy(SPHERE_TUTORIAL / "constant" / name, case / "constant")

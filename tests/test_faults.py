@@ -21,13 +21,9 @@ Faults (FOAM_SIGFPE=true, as conftest sets it):
 - linear solvers at maxIter: p_rbgh with maxIter 1 and tolerance 1e-30,
   solutionChecks { maxNonConvergedSteps 2; }.
 
-Known defects (xfail, strict: they fail as soon as the solver is fixed, so
-that the marker is removed; see doc/troubleshooting.md):
-- the last good time is not the state of that time: p_rbgh is the value of
-  the failed step (p_rbgh.oldTime() is not stored by OpenFOAM, so it returns
-  the current field) and the fluxes phi.a, phi.b are rebuilt from the cell
-  velocities; a restart from it diverges at once;
-- a fault in the first time step rewrites the initial time directory 0/;
+Known defect (xfail, strict: it fails as soon as the solver is fixed, so
+that the marker is removed; README "Troubleshooting", "Faults during a
+run"):
 - an impulsive body start (10 m/s in the first step of 1e-3 s) makes the
   GAMG p_rbgh solve produce NaN: SIGFPE before the guard can check.
 """

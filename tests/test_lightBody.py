@@ -53,10 +53,15 @@ def rise(template, root, coupling, max_co):
 
 
 def test_explicit_coupling_oscillates(template, tmp_path):
+    """The explicit run ends normally (the oscillation stays bounded over
+    this travel) with the acceleration changing sign in more than a fifth
+    of its steps (measured: 23 changes in 70 steps); the added-mass run of
+    the same step changes sign at most twice."""
     rc, t, w = rise(template, tmp_path, "explicit", 0.2)
     changes = acceleration_sign_changes(t, w)
-    print(f"explicit: exit {rc}, {changes} acceleration sign changes")
-    assert rc != 0 or changes > 5
+    print(f"explicit: exit {rc}, {changes} acceleration sign changes in {len(t)} steps")
+    assert rc == 0 and abs(t[-1] - float(END)) < 1e-3
+    assert changes > 0.2 * len(t)
 
 
 def test_added_mass_coupling_rises_steadily(template, tmp_path):

@@ -83,12 +83,14 @@ def parse_args(argv):
             continue
         k, v = a.split('=', 1)
         if k not in P:
-            raise SystemExit('unknown parameter %s (known: %s)' % (k, ', '.join(sorted(P))))
+            raise SystemExit('cylflow.py: unknown parameter %s on the command line (known: %s)'
+                             % (k, ', '.join(sorted(P))))
         dv = P[k]
         if k == 'rhoCyl':
             P[k] = v if v == 'bulk' else float(v)
             if v != 'bulk' and not P[k] > 0:
-                raise SystemExit('rhoCyl=%s: the cylinder density must be > 0 kg/m3 or bulk' % v)
+                raise SystemExit('cylflow.py: rhoCyl=%s on the command line: valid values are a density > 0 '
+                                 '[kg/m3] or bulk' % v)
         elif isinstance(dv, bool):
             P[k] = v.lower() in ('1', 'true', 'yes')
         elif isinstance(dv, int):
@@ -98,7 +100,8 @@ def parse_args(argv):
         else:
             P[k] = v
     if P['release'] not in ('start', 'fixedEnd'):
-        raise SystemExit('release=%s: valid values are start, fixedEnd' % P['release'])
+        raise SystemExit('cylflow.py: release=%s on the command line: valid values are start, fixedEnd'
+                         % P['release'])
     return P
 
 
@@ -496,6 +499,11 @@ def free_cylinder(m):
     rho_c pi R^2 W (the clump builder's sum over overlapping members is wrong)."""
     cb = O.bodies[m['cylClump']]
     rc = m['phiBulk'] * P.rho if P.rhoCyl == 'bulk' else float(P.rhoCyl)
+    rhoBulk = m['phiBulk'] * P.rho
+    if rc < 0.01 * rhoBulk:
+        # its contacts would need a time step sqrt(rc/rho) times the grains' (explicit DEM)
+        raise SystemExit('cylflow.py: rhoCyl=%g is %.3g %% of the bulk density %.1f kg/m3 of the packing; '
+                         'valid: at least 1 %% (e.g. 1.12 typed for 1120?)' % (rc, 100 * rc / rhoBulk, rhoBulk))
     mass = rc * math.pi * R ** 2 * Ly
     cb.state.mass = mass
     cb.state.inertia = Vector3(mass * (3 * R ** 2 + Ly ** 2) / 12, mass * R ** 2 / 2, mass * (3 * R ** 2 + Ly ** 2) / 12)
