@@ -1,4 +1,4 @@
-"""CPU time of a case run in pieces (validation/cylinder/caseLogs.py).
+"""CPU time of a case run in pieces (python/oversed/logs.py).
 
 The mesh sequence (Table 9) reports the CPU a freed run cost. A long run is
 continued from its last written time (startFrom latestTime), so the log of
@@ -7,14 +7,9 @@ may run on several ranks. Synthetic logs with known ExecutionTimes check
 that each redone step is paid once and every rank is counted.
 """
 
-import sys
-
 import pytest
 
-from conftest import PROJECT
-
-sys.path.insert(0, str(PROJECT / "validation" / "cylinder"))
-import caseLogs  # noqa: E402
+from oversed import logs
 
 
 def write_log(path, n_procs, start, dt, n_steps, cpu_per_step):
@@ -30,7 +25,7 @@ def write_log(path, n_procs, start, dt, n_steps, cpu_per_step):
 
 def test_serial_log_gives_its_last_execution_time(tmp_path):
     write_log(tmp_path / "log.overSedDyMFoam", 1, 0.0, 0.01, 50, 2.0)
-    assert caseLogs.solver_cpu(tmp_path) == pytest.approx(100.0)
+    assert logs.solver_cpu(tmp_path) == pytest.approx(100.0)
 
 
 def test_restart_pays_redone_steps_once_and_counts_every_rank(tmp_path):
@@ -41,7 +36,7 @@ def test_restart_pays_redone_steps_once_and_counts_every_rank(tmp_path):
     # two ranks from 0.5 to 1.0 (50 steps of 1.7 s per rank)
     write_log(tmp_path / "log.overSedDyMFoam.10", 2, 0.5, 0.01, 50, 1.7)
     expected = 30 * 3.0 + 20 * 3.0 + 2 * 50 * 1.7
-    assert caseLogs.solver_cpu(tmp_path) == pytest.approx(expected)
+    assert logs.solver_cpu(tmp_path) == pytest.approx(expected)
     # the unclipped sum over-counts the 12 redone steps (and one rank)
     naive = 37 * 3.0 + 25 * 3.0 + 50 * 1.7
     assert abs(naive - expected) > 30
@@ -50,13 +45,13 @@ def test_restart_pays_redone_steps_once_and_counts_every_rank(tmp_path):
 def test_logs_of_other_tools_are_ignored(tmp_path):
     write_log(tmp_path / "log.overSedDyMFoam", 1, 0.0, 0.01, 10, 1.0)
     (tmp_path / "log.overSedDyMFoam.old").write_text("ExecutionTime = 1e6 s\n")
-    assert caseLogs.solver_cpu(tmp_path) == pytest.approx(10.0)
+    assert logs.solver_cpu(tmp_path) == pytest.approx(10.0)
 
 
 def test_cpu_up_to_a_time_matches_a_running_case(tmp_path):
     # heights post-processed to 0.8 s while the log went on to 1.0 s
     write_log(tmp_path / "log.overSedDyMFoam", 1, 0.0, 0.01, 40, 3.0)
     write_log(tmp_path / "log.overSedDyMFoam.2", 2, 0.3, 0.01, 70, 1.0)
-    assert caseLogs.solver_cpu(tmp_path, until=0.8) == pytest.approx(
+    assert logs.solver_cpu(tmp_path, until=0.8) == pytest.approx(
         30 * 3.0 + 2 * 50 * 1.0)
-    assert caseLogs.solver_cpu(tmp_path, until=0.2) == pytest.approx(20 * 3.0)
+    assert logs.solver_cpu(tmp_path, until=0.2) == pytest.approx(20 * 3.0)

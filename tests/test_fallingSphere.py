@@ -32,6 +32,7 @@ from oversed import tencate
 from oversed.body import read_state
 from oversed.closures import boyer_viscosity_ratio
 from oversed.foam import read_columns, run_products, write_dict
+from oversed.logs import execution_time
 
 TUTORIALS = PROJECT / "tutorialsDyM"
 RHO_F, RHO_OBJ, NU_F, G = 970.0, 1120.0, 3.845e-4, 9.81
@@ -151,8 +152,7 @@ def stock_state(case):
 
 
 def cpu_time(case, log):
-    times = re.findall(r"ExecutionTime = (\S+) s", (case / log).read_text())
-    return float(times[-1])
+    return execution_time(case / log)[0]
 
 
 def test_pure_fluid_against_experiment(pure):

@@ -16,7 +16,7 @@ sys.path.insert(0, str(TUTORIAL / "bin"))
 sys.path.insert(0, str(PROJECT / "python"))
 
 import dem  # noqa: E402
-from caseLogs import cells, solver_cpu  # noqa: E402
+from oversed.logs import cells, solver_cpu  # noqa: E402
 from oversed.foam import latest_time, read_internal  # noqa: E402
 
 G, D_GRAIN, RHO_S = 9.81, 1.5e-3, 2500.0

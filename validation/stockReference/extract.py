@@ -34,6 +34,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from oversed.logs import execution_time  # noqa: E402
+
 DATA_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data", "tenCate2002")
 Z0_EXP = 0.1275             # initial centre height in the experiment [m]
 T_MAX = 0.7                 # comparison window [s]
@@ -110,19 +113,13 @@ def case_info(case):
     info = {}
     logs = solver_logs(case)
     if logs:
-        exec_time = clock_time = None
-        dts = []
+        exec_time, clock_time = execution_time(logs[-1])
         with open(logs[-1]) as f:
-            for line in f:
-                m = re.match(r"ExecutionTime = (%s) s\s+ClockTime = (%s) s"
-                             % (_num, _num), line)
-                if m:
-                    exec_time, clock_time = float(m.group(1)), float(m.group(2))
-                elif line.startswith("deltaT = "):
-                    dts.append(float(line.split()[2]))
+            dts = [float(line.split()[2]) for line in f
+                   if line.startswith("deltaT = ")]
         info["log"] = os.path.basename(logs[-1])
-        info["ExecutionTime_s"] = exec_time
-        info["ClockTime_s"] = clock_time
+        info["ExecutionTime_s"] = exec_time if exec_time == exec_time else None
+        info["ClockTime_s"] = clock_time if clock_time == clock_time else None
         info["nSteps"] = len(dts)
         if dts:
             info["deltaT_min"] = min(dts)
