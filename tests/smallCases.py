@@ -8,6 +8,7 @@ import re
 import shutil
 
 from conftest import PROJECT, copy_case, run
+from oversed.foam import time_directories
 
 SPHERE_TUTORIAL = PROJECT / "tutorialsDyM" / "FallingSphereMorphing"
 OVERSET_TUTORIAL = PROJECT / "tutorialsDyM" / "FallingSphereOverset"
@@ -47,9 +48,7 @@ def edit(path, old, new):
 
 def time_dirs(case):
     """Numeric time directories of a case other than 0/, sorted by time."""
-    return sorted((p.name for p in pathlib.Path(case).iterdir()
-                   if p.is_dir() and re.fullmatch(r"[0-9.eE+-]+", p.name)
-                   and float(p.name) != 0), key=float)
+    return [p.name for p in time_directories(case) if float(p.name) != 0]
 
 
 def build_column(root):

@@ -6,7 +6,7 @@ import pathlib
 
 import numpy as np
 
-from oversed.foam import read_columns
+from oversed.foam import merged_rows
 
 COLUMNS = ("t",
            "x", "y", "z",                   # centre of mass [m]
@@ -18,16 +18,8 @@ COLUMNS = ("t",
 
 def read_state(case):
     """The body state as a dict of numpy arrays (keys: COLUMNS)."""
-    folders = sorted(pathlib.Path(case, "postProcessing",
-                                  "sixDoFRigidBodyMotion").glob("*"),
-                     key=lambda p: float(p.name))
-    if not folders:
-        raise FileNotFoundError(
-            f"{case}: no postProcessing/sixDoFRigidBodyMotion/*/state.dat")
-    rows = np.vstack([read_columns(f / "state.dat") for f in folders])
-    # A restart repeats no row, but keep the latest value of any time
-    _, last = np.unique(rows[::-1, 0], return_index=True)
-    rows = rows[::-1][last]
+    rows = merged_rows(pathlib.Path(case, "postProcessing",
+                                    "sixDoFRigidBodyMotion"), "state.dat")
     return {name: rows[:, i] for i, name in enumerate(COLUMNS)}
 
 

@@ -102,11 +102,30 @@ def write_dict(path, obj, body, cls="dictionary"):
     path.write_text(HEADER.format(cls=cls, obj=obj) + body + "\n")
 
 
+def time_directories(case):
+    """The numeric time directories of a case (0 included), sorted by time."""
+    return sorted((p for p in pathlib.Path(case).iterdir()
+                   if p.is_dir() and re.fullmatch(r"[0-9.eE+-]+", p.name)),
+                  key=lambda p: float(p.name))
+
+
 def latest_time(case):
     """Name of the latest numeric time directory of a case."""
-    times = [p.name for p in pathlib.Path(case).iterdir()
-             if p.is_dir() and re.fullmatch(r"[0-9.eE+-]+", p.name)]
-    return max(times, key=float)
+    return time_directories(case)[-1].name
+
+
+def merged_rows(directory, filename):
+    """The rows of directory/<start time>/filename of a run and of each of
+    its restarts (a function object starts a folder per start time), merged
+    in time; where two pieces overlap the later one is kept."""
+    folders = sorted((p for p in pathlib.Path(directory).glob("*")
+                      if (p / filename).is_file()),
+                     key=lambda p: float(p.name))
+    if not folders:
+        raise FileNotFoundError(f"no {directory}/*/{filename}")
+    rows = np.vstack([read_columns(f / filename) for f in folders])
+    _, last = np.unique(rows[::-1, 0], return_index=True)
+    return rows[::-1][last]
 
 
 def dictionary_value(path, entry):

@@ -7,9 +7,7 @@ the parts of Eqs. 17-22 (NAMES): the force.dat values divided by the one
 cell of the mesh in z (DEPTH).
 """
 
-import numpy as np
-
-from oversed.foam import read_columns
+from oversed.foam import merged_rows
 
 DEPTH = 1.5e-3                      # the one cell of the mesh in z
 NAMES = ("total", "fluidPressure", "particlePressure", "viscous",
@@ -17,11 +15,7 @@ NAMES = ("total", "fluidPressure", "particlePressure", "viscous",
 
 
 def forces(case):
-    files = sorted(case.glob("postProcessing/forcesCylinder/*/force.dat"),
-                   key=lambda p: float(p.parent.name))
-    rows = np.vstack([read_columns(f) for f in files])
-    _, keep = np.unique(rows[::-1, 0], return_index=True)
-    rows = rows[::-1][keep]
+    rows = merged_rows(case / "postProcessing" / "forcesCylinder", "force.dat")
     out = {"t": rows[:, 0]}
     for i, n in enumerate(NAMES):
         if 1 + 3 * i + 1 < rows.shape[1]:
