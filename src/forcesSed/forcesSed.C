@@ -455,14 +455,8 @@ void Foam::functionObjects::forcesSed::logValues
     const FixedList<vector, nContributions>& values
 ) const
 {
-    vector total(Zero);
-    for (const vector& v : values)
-    {
-        total += v;
-    }
-
     Log << "    Sum of " << title.c_str() << nl
-        << "        total            : " << total << nl;
+        << "        total            : " << total(values) << nl;
 
     for (label ci = 0; ci < nContributions; ++ci)
     {
@@ -488,30 +482,7 @@ Foam::functionObjects::forcesSed::forcesSed
 :
     fvMeshFunctionObject(name, runTime, dict),
     writeFile(mesh_, name),
-    logDefault_(log),
-    patchIDs_(),
-    coordSys_(),
-    localAxes_(false),
-    rhoSolid_(0),
-    rhoFluid_(0),
-    mass_(-1),
-    rhoObject_(-1),
-    alphaName_("alpha.a"),
-    pName_("p_rbgh"),
-    pSName_("pS"),
-    UaName_("U.a"),
-    UbName_("U.b"),
-    muEffName_("muEff"),
-    muFraName_("muFra"),
-    force_(Zero),
-    moment_(Zero),
-    V_(0),
-    centroid_(Zero),
-    gPtr_(),
-    closureWarned_(false),
-    writeSurfaceStress_(false),
-    forceFilePtr_(),
-    momentFilePtr_()
+    logDefault_(log)
 {
     read(dict);
 }
@@ -527,30 +498,7 @@ Foam::functionObjects::forcesSed::forcesSed
 :
     fvMeshFunctionObject(name, obr, dict),
     writeFile(mesh_, name),
-    logDefault_(log),
-    patchIDs_(),
-    coordSys_(),
-    localAxes_(false),
-    rhoSolid_(0),
-    rhoFluid_(0),
-    mass_(-1),
-    rhoObject_(-1),
-    alphaName_("alpha.a"),
-    pName_("p_rbgh"),
-    pSName_("pS"),
-    UaName_("U.a"),
-    UbName_("U.b"),
-    muEffName_("muEff"),
-    muFraName_("muFra"),
-    force_(Zero),
-    moment_(Zero),
-    V_(0),
-    centroid_(Zero),
-    gPtr_(),
-    closureWarned_(false),
-    writeSurfaceStress_(false),
-    forceFilePtr_(),
-    momentFilePtr_()
+    logDefault_(log)
 {
     read(dict);
 }
@@ -558,25 +506,43 @@ Foam::functionObjects::forcesSed::forcesSed
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::functionObjects::forcesSed::addSurfaceContribution
+(
+    const contribution c,
+    const vectorField& faceForces,
+    const vectorField& arms,
+    vectorField& sums
+)
+{
+    const label ci = static_cast<label>(c);
+    sums[ci] += sum(faceForces);
+    sums[nSurfaceContributions + ci] += sum(arms ^ faceForces);
+}
+
+
+Foam::vector Foam::functionObjects::forcesSed::total
+(
+    const FixedList<vector, nContributions>& values
+)
+{
+    vector sum(Zero);
+    for (const vector& v : values)
+    {
+        sum += v;
+    }
+    return sum;
+}
+
+
 Foam::vector Foam::functionObjects::forcesSed::forceTotal() const
 {
-    vector total(Zero);
-    for (const vector& f : force_)
-    {
-        total += f;
-    }
-    return total;
+    return total(force_);
 }
 
 
 Foam::vector Foam::functionObjects::forcesSed::momentTotal() const
 {
-    vector total(Zero);
-    for (const vector& m : moment_)
-    {
-        total += m;
-    }
-    return total;
+    return total(moment_);
 }
 
 
@@ -675,9 +641,10 @@ void Foam::functionObjects::forcesSed::calcForcesMoment()
     const volTensorField::Boundary& gradUab = tgradUa().boundaryField();
     const volTensorField::Boundary& gradUbb = tgradUb().boundaryField();
 
-    // Local sums: forces 0-3, moments 4-7 (surface contributions, in the
-    // order of contribution)
-    vectorField sums(8, Zero);
+    // Surface integrals (Eqs. 17-20) of this processor: the force of
+    // contribution c at index c, its moment at nSurfaceContributions + c,
+    // so that one reduction sums both
+    vectorField sums(2*nSurfaceContributions, Zero);
 
     for (const label patchi : patchIDs_)
     {
@@ -712,23 +679,18 @@ void Foam::functionObjects::forcesSed::calcForcesMoment()
             )
         );
 
-        sums[0] += sum(fF);
-        sums[1] += sum(fP);
-        sums[2] += sum(fV);
-        sums[3] += sum(fS);
-
-        sums[4] += sum(Md ^ fF);
-        sums[5] += sum(Md ^ fP);
-        sums[6] += sum(Md ^ fV);
-        sums[7] += sum(Md ^ fS);
+        addSurfaceContribution(contribution::fluidPressure, fF, Md, sums);
+        addSurfaceContribution(contribution::particlePressure, fP, Md, sums);
+        addSurfaceContribution(contribution::viscous, fV, Md, sums);
+        addSurfaceContribution(contribution::frictional, fS, Md, sums);
     }
 
     reduce(sums, sumOp<vectorField>());
 
-    for (label ci = 0; ci < 4; ++ci)
+    for (label ci = 0; ci < nSurfaceContributions; ++ci)
     {
         force_[ci] = sums[ci];
-        moment_[ci] = sums[ci + 4];
+        moment_[ci] = sums[nSurfaceContributions + ci];
     }
 
     // Volume and centroid of the body (divergence theorem)

@@ -241,6 +241,12 @@ public:
         //- Number of contributions
         static constexpr label nContributions = 6;
 
+        //- Number of surface integrals (Eqs. 17-20), the first contributions
+        static constexpr label nSurfaceContributions = 4;
+
+        //- Sum of a value per contribution (the totals of Eq. 23)
+        static vector total(const FixedList<vector, nContributions>& values);
+
 
 private:
 
@@ -258,53 +264,55 @@ private:
             coordSystem::cartesian coordSys_;
 
             //- Whether the output is in local axes (rotation not identity)
-            bool localAxes_;
+            bool localAxes_ = false;
 
             //- Sediment density rho^s (rho^f without a sediment phase)
-            scalar rhoSolid_;
+            scalar rhoSolid_ = 0;
 
             //- Fluid density rho^f
-            scalar rhoFluid_;
+            scalar rhoFluid_ = 0;
 
             //- Body mass, when given directly (-1: not given)
-            scalar mass_;
+            scalar mass_ = -1;
 
             //- Body density, mass = rhoObject*V (-1: not given)
-            scalar rhoObject_;
+            scalar rhoObject_ = -1;
 
             //- Field names
-            word alphaName_;
-            word pName_;
-            word pSName_;
-            word UaName_;
-            word UbName_;
-            word muEffName_;
-            word muFraName_;
+            word alphaName_{"alpha.a"};
+            word pName_{"p_rbgh"};
+            word pSName_{"pS"};
+            word UaName_{"U.a"};
+            word UbName_{"U.b"};
+            word muEffName_{"muEff"};
+            word muFraName_{"muFra"};
 
 
         // Results of calcForcesMoment
 
             //- Forces per contribution
-            FixedList<vector, nContributions> force_;
+            FixedList<vector, nContributions> force_ =
+                FixedList<vector, nContributions>(Zero);
 
             //- Moments about CofR per contribution
-            FixedList<vector, nContributions> moment_;
+            FixedList<vector, nContributions> moment_ =
+                FixedList<vector, nContributions>(Zero);
 
             //- Body volume from the patch geometry
-            scalar V_;
+            scalar V_ = 0;
 
             //- Body centroid from the patch geometry
-            point centroid_;
+            point centroid_ = Zero;
 
 
         //- Gravity read from constant/g when none is registered
         autoPtr<uniformDimensionedVectorField> gPtr_;
 
         //- Whether the open-surface warning was issued
-        bool closureWarned_;
+        bool closureWarned_ = false;
 
         //- Write the particle stress on every body face at write times
-        bool writeSurfaceStress_;
+        bool writeSurfaceStress_ = false;
 
         //- Output files
         autoPtr<OFstream> forceFilePtr_;
@@ -312,6 +320,17 @@ private:
 
 
     // Private Member Functions
+
+        //- Add the face forces of a surface contribution and their moments
+        //- (face moment arms) to sums: the force at index c, the moment at
+        //- nSurfaceContributions + c
+        static void addSurfaceContribution
+        (
+            const contribution c,
+            const vectorField& faceForces,
+            const vectorField& arms,
+            vectorField& sums
+        );
 
         //- Names of the body patches
         wordList patchNames() const;
@@ -446,7 +465,6 @@ public:
             //- Sum of the six moments
             vector momentTotal() const;
 
-            //- Body volume from the patch geometry
             //- Fluid density rho^f
             scalar rhoFluid() const
             {
@@ -458,6 +476,7 @@ public:
             //- (rho^f without a registered alpha field)
             scalar mediumDensity() const;
 
+            //- Body volume from the patch geometry
             scalar bodyVolume() const
             {
                 return V_;
