@@ -212,7 +212,7 @@ MISTAKES = [
      replace(CONTROL, "functions", "solutionChecks { maxVelocty 10; }\n"
              "functions"),
      ["controlDict", "solutionChecks", "'maxVelocty'", "maxVelocity",
-      "maxNonConvergedSteps"]),
+      "maxNonConvergedSteps", "writeLastGood"]),
     ("fractional maxNonConvergedSteps", "column",
      replace(CONTROL, "functions", "solutionChecks { maxNonConvergedSteps 2.5; }"
              "\nfunctions"),

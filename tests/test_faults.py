@@ -175,6 +175,27 @@ def test_restart_from_last_good_time(diverged, tmp_path):
     assert time_dirs(case)[-1] == COLUMN_RESTART_END
 
 
+def test_diverging_without_last_good_state(templates, tmp_path):
+    """solutionChecks { writeLastGood no; }: no copy of the step start is
+    kept, so the failed step is reported and nothing is written; the time
+    directories written before (0.6 s) are those of the run with the last
+    good state, byte for byte, and a restart starts from them."""
+    case = diverging_column(templates["column"], tmp_path / "case")
+    add_to_control(case, "solutionChecks { writeLastGood no; }")
+    returncode, out, fatal = run_to_fault(case)
+    assert returncode == 1 and "printStack" not in out, out[-3000:]
+    assert re.search(r"Field U\.[ab] above maxVelocity 1000", fatal), fatal
+    assert "no last good time kept (solutionChecks writeLastGood no)" in fatal
+    assert time_dirs(case) == ["0.6"], time_dirs(case)
+    assert not (case / "0.6" / "uniform" / "lastGood").exists()
+    reference = diverging_column(templates["column"], tmp_path / "reference",
+                                 endTime="0.6")
+    run("overSedDyMFoam", reference, log="log.overSedDyMFoam")
+    for name in ("alpha.a", "U.a", "U.b", "p_rbgh"):
+        assert (case / "0.6" / name).read_bytes() == \
+            (reference / "0.6" / name).read_bytes(), name
+
+
 def test_restart_from_clean_state(diverged, tmp_path):
     """Control of the test above: the same restart from the true state at
     last good time runs to the end."""

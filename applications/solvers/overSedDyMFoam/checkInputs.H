@@ -15,9 +15,9 @@ Description
     included in createFields.H after checkAlpha.H, before the first time
     step:
 
-    - system/controlDict: solutionChecks (solutionGuard.H) has only known
-      keywords, maxVelocity > 0, maxNonConvergedSteps an integer >= 0;
-      deltaT > 0, and with adjustTimeStep maxCo, maxAlphaCo, maxDeltaT > 0;
+    - system/controlDict: deltaT > 0, and with adjustTimeStep maxCo,
+      maxAlphaCo, maxDeltaT > 0 (solutionChecks is checked by the guard,
+      solutionGuard.H);
     - the boundary values of alpha.a lie in [0, alphaMax] (checkAlpha.H
       checks the internal field).
 
@@ -32,40 +32,6 @@ Description
 
 {
     const dictionary& controlDict = runTime.controlDict();
-
-    // solutionChecks of solutionGuard.H: a misspelt keyword would silently
-    // fall back to the default
-    if (controlDict.found("solutionChecks"))
-    {
-        const dictionary& checks = controlDict.subDict("solutionChecks");
-        const wordList validKeys({"maxVelocity", "maxNonConvergedSteps"});
-
-        for (const word& key : checks.toc())
-        {
-            if (!validKeys.found(key))
-            {
-                FatalIOErrorInFunction(checks)
-                    << "Unknown keyword '" << key << "' in " << checks.name()
-                    << nl << "    valid keywords: " << flatOutput(validKeys)
-                    << nl << exit(FatalIOError);
-            }
-        }
-
-        sediment::readPositive(checks, "maxVelocity", 1e3);
-
-        const scalar nSteps =
-            sediment::readNonNegative(checks, "maxNonConvergedSteps", 20);
-        if (nSteps != scalar(label(nSteps)))
-        {
-            sediment::badValue
-            (
-                checks,
-                "maxNonConvergedSteps",
-                nSteps,
-                "an integer >= 0"
-            );
-        }
-    }
 
     // Time step (readControls.H)
     sediment::readPositive(controlDict, "deltaT");

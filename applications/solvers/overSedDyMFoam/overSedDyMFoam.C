@@ -103,7 +103,10 @@ int main(int argc, char *argv[])
         #include "CourantNos.H"
         #include "setDeltaT.H"
 
-        stepStart.store();
+        if (guard.writesLastGood())
+        {
+            stepStart.store();
+        }
 
         ++runTime;
 

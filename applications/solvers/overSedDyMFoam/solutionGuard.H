@@ -27,8 +27,14 @@ Description
       steps.
 
     Each failure records what happened and where (field, cell, position,
-    value); the solver then writes the last good time step and stops with a
-    non-zero exit status.
+    value); the solver then writes the last good time step (the state at the
+    start of the failed step, kept by lastGoodState at every step; with
+    writeLastGood no nothing is kept or written and a restart starts from
+    the last written time) and stops with a non-zero exit status.
+
+    The dictionary is checked when the guard is built: an unknown keyword,
+    or a value out of its range, is a FatalIOError naming the file, the
+    keyword and what is valid.
 
     It also catches SIGTERM and SIGINT (writeOnSignal): the solver writes
     the current time at the end of the step and stops, so that a killed run
@@ -41,14 +47,16 @@ Usage
     {
         maxVelocity             100;    // m/s
         maxNonConvergedSteps    10;
+        writeLastGood           yes;
     }
     writeOnSignal   yes;
     \endverbatim
 
     \table
         Property             | Description                        | Required | Default
-        maxVelocity          | Velocity treated as divergence [m/s] | no     | 1e3
-        maxNonConvergedSteps | Consecutive steps with solves at maxIter | no | 20
+        maxVelocity          | Velocity treated as divergence [m/s], > 0 | no | 1e3
+        maxNonConvergedSteps | Consecutive steps with solves at maxIter, an integer >= 0 | no | 20
+        writeLastGood        | Keep the state of each step start and write it on a failure (a copy of every written field per step) | no | yes
         writeOnSignal        | Write and stop on SIGTERM/SIGINT    | no      | yes
     \endtable
 
@@ -63,6 +71,8 @@ SourceFiles
 #include "fvMesh.H"
 #include "volFields.H"
 #include "SolverPerformance.H"
+#include "Switch.H"
+#include "sedimentChecks.H"
 #include <csignal>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -79,6 +89,9 @@ class solutionGuard
         scalar maxVelocity_;
 
         label maxNonConvergedSteps_;
+
+        //- Keep and write the last good time on a failure
+        bool writeLastGood_;
 
         //- Consecutive time steps with a solve that hit maxIter
         label nNonConvergedSteps_;
@@ -99,6 +112,44 @@ class solutionGuard
 
 
     // Private Member Functions
+
+        //- FatalIOError for a keyword of solutionChecks that is not known
+        static void checkKeys(const dictionary& checks)
+        {
+            const wordList validKeys
+            ({
+                "maxVelocity", "maxNonConvergedSteps", "writeLastGood"
+            });
+
+            for (const word& key : checks.toc())
+            {
+                if (!validKeys.found(key))
+                {
+                    FatalIOErrorInFunction(checks)
+                        << "Unknown keyword '" << key << "' in "
+                        << checks.name() << nl << "    valid keywords: "
+                        << flatOutput(validKeys) << nl << exit(FatalIOError);
+                }
+            }
+        }
+
+        //- maxNonConvergedSteps: an integer >= 0
+        static label readStepCount(const dictionary& checks)
+        {
+            const scalar nSteps =
+                sediment::readNonNegative(checks, "maxNonConvergedSteps", 20);
+            if (nSteps != scalar(label(nSteps)))
+            {
+                sediment::badValue
+                (
+                    checks,
+                    "maxNonConvergedSteps",
+                    nSteps,
+                    "an integer >= 0"
+                );
+            }
+            return label(nSteps);
+        }
 
         //- Record a failure at a cell (the first one found on any processor
         //- is reported)
@@ -143,19 +194,22 @@ public:
         solutionGuard(const fvMesh& mesh, const dictionary& controlDict)
         :
             mesh_(mesh),
-            maxVelocity_
-            (
-                controlDict.subOrEmptyDict("solutionChecks")
-               .lookupOrDefault<scalar>("maxVelocity", 1e3)
-            ),
-            maxNonConvergedSteps_
-            (
-                controlDict.subOrEmptyDict("solutionChecks")
-               .lookupOrDefault<label>("maxNonConvergedSteps", 20)
-            ),
+            maxVelocity_(1e3),
+            maxNonConvergedSteps_(20),
+            writeLastGood_(true),
             nNonConvergedSteps_(0),
             nonConvergedThisStep_(false)
         {
+            const dictionary checks
+            (
+                controlDict.subOrEmptyDict("solutionChecks")
+            );
+            checkKeys(checks);
+            maxVelocity_ = sediment::readPositive(checks, "maxVelocity", 1e3);
+            maxNonConvergedSteps_ = readStepCount(checks);
+            writeLastGood_ =
+                checks.lookupOrDefault<Switch>("writeLastGood", true);
+
             if (controlDict.lookupOrDefault("writeOnSignal", true))
             {
                 std::signal(SIGTERM, recordSignal);
@@ -165,6 +219,12 @@ public:
 
 
     // Member Functions
+
+        //- Whether the state of each step start is kept for a failure
+        bool writesLastGood() const
+        {
+            return writeLastGood_;
+        }
 
         bool faulted() const
         {

@@ -1,9 +1,20 @@
 // After a failed check: write the state at the start of the current time
 // step (the last good one) into its time directory, marked by
-// uniform/lastGood, and stop with a non-zero exit status.
+// uniform/lastGood, and stop with a non-zero exit status (without writing
+// when solutionChecks has writeLastGood no).
 if (guard.faulted())
 {
     const scalar failedTime = runTime.value();
+
+    if (!guard.writesLastGood())
+    {
+        FatalErrorInFunction
+            << guard.fault().c_str() << nl
+            << "    at time " << failedTime << "; no last good time kept"
+            << " (solutionChecks writeLastGood no): restart from the last"
+            << " written time" << nl
+            << exit(FatalError);
+    }
 
     if (mesh.moving())
     {
