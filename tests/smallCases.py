@@ -1,7 +1,8 @@
-"""Small cases shared by test_badInput.py, test_faults.py and
-test_signals.py: the 1-D settling column (100 cells) and the M0 falling
-sphere (768 cells, moving body), with helpers to edit the controls and to
-list the time directories."""
+"""Small cases shared by test_badInput.py, test_faults.py, test_signals.py
+and test_sedFoamInput.py: the 1-D settling column (100 cells) and the M0
+falling sphere (768 cells, moving body), the templates of test_badInput.py
+built from them, with helpers to edit the controls and to list the time
+directories."""
 
 import pathlib
 import re
@@ -12,6 +13,21 @@ from conftest import PROJECT, copy_case, run
 SPHERE_TUTORIAL = PROJECT / "tutorialsDyM" / "FallingSphereMorphing"
 OVERSET_TUTORIAL = PROJECT / "tutorialsDyM" / "FallingSphereOverset"
 CYLINDER_TUTORIAL = PROJECT / "tutorialsDyM" / "2DCylinderUniformGranularFlow"
+
+# The mu(I) rheology on the column: friction, shear-induced pressure and
+# effective fluid viscosity all active
+RHEOLOGY_ON = """FoamFile { version 2.0; format ascii; class dictionary; object granularRheologyProperties; }
+granularRheology    on;
+FrictionModel       MuI;
+PPressureModel      MuIPPressure;
+FluidViscosityModel Einstein;
+mus                 0.4;
+mu2                 0.7;
+I0                  0.3;
+Dsmall              1e-6;
+alphaMaxG           0.625;
+Bphi                0.31;
+"""
 
 
 def set_controls(case, **entries):
@@ -76,3 +92,25 @@ def copy(template, dest):
     """Copy a built template to dest and return it."""
     shutil.copytree(template, dest)
     return pathlib.Path(dest)
+
+
+def build_templates(root):
+    """The templates of test_badInput.py, each a few steps written every
+    step: the settling column ("column", 3 steps of 1e-3 s), the same with
+    the mu(I) rheology of RHEOLOGY_ON ("rheology") and the falling sphere
+    ("sphere", 3 steps of 1e-4 s)."""
+    root = pathlib.Path(root)
+    column = build_column(root)
+    set_controls(column, endTime="0.003", deltaT="1e-3", adjustTimeStep="no",
+                 writeControl="timeStep", writeInterval="1")
+
+    rheology = copy(column, root / "rheology")
+    (rheology / "constant" / "granularRheologyProperties").write_text(
+        RHEOLOGY_ON)
+    edit(rheology / "system" / "fvSchemes", "default none;", "default none;\n"
+         "    div((((alpha.a*nu)+nuFra)*dev2(T(grad(U.a))))) Gauss linear;")
+
+    sphere = build_sphere(root)
+    set_controls(sphere, endTime="3e-4", deltaT="1e-4", adjustTimeStep="no",
+                 writeControl="timeStep", writeInterval="1")
+    return {"column": column, "rheology": rheology, "sphere": sphere}

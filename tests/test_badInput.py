@@ -22,45 +22,13 @@ import shutil
 import pytest
 
 from conftest import run
-from smallCases import (OVERSET_TUTORIAL, SPHERE_TUTORIAL, build_column,
-                        build_sphere, copy, set_controls, time_dirs)
-
-# The mu(I) rheology on the column: friction, shear-induced pressure and
-# effective fluid viscosity all active
-RHEOLOGY_ON = """FoamFile { version 2.0; format ascii; class dictionary; object granularRheologyProperties; }
-granularRheology    on;
-FrictionModel       MuI;
-PPressureModel      MuIPPressure;
-FluidViscosityModel Einstein;
-mus                 0.4;
-mu2                 0.7;
-I0                  0.3;
-Dsmall              1e-6;
-alphaMaxG           0.625;
-Bphi                0.31;
-"""
+from smallCases import (OVERSET_TUTORIAL, SPHERE_TUTORIAL, build_templates,
+                        copy, time_dirs)
 
 
 @pytest.fixture(scope="module")
 def templates(tmp_path_factory):
-    root = tmp_path_factory.mktemp("badInputTemplates")
-
-    column = build_column(root)
-    set_controls(column, endTime="0.003", deltaT="1e-3", adjustTimeStep="no",
-                 writeControl="timeStep", writeInterval="1")
-
-    rheology = copy(column, root / "rheology")
-    (rheology / "constant" / "granularRheologyProperties").write_text(
-        RHEOLOGY_ON)
-    schemes = rheology / "system" / "fvSchemes"
-    schemes.write_text(schemes.read_text().replace(
-        "default none;", "default none;\n"
-        "    div((((alpha.a*nu)+nuFra)*dev2(T(grad(U.a))))) Gauss linear;"))
-
-    sphere = build_sphere(root)
-    set_controls(sphere, endTime="3e-4", deltaT="1e-4", adjustTimeStep="no",
-                 writeControl="timeStep", writeInterval="1")
-    return {"column": column, "rheology": rheology, "sphere": sphere}
+    return build_templates(tmp_path_factory.mktemp("badInputTemplates"))
 
 
 # Mistakes ------------------------------------------------------------------
@@ -256,7 +224,9 @@ MISTAKES = [
     # a body lighter than 1 % of the medium: 1.12 typed for 1120 in the
     # fluid (970 kg/m3), and 15 kg/m3 in a suspension of alpha 0.55 of
     # 2500 kg/m3 grains (1.5 % of the fluid's density, 0.83 % of the
-    # medium's 1811 kg/m3: refused only if the grains are counted)
+    # medium's 1811 kg/m3: refused only if the grains are counted; with
+    # the schemes of the sediment terms, which divSchemes' default none
+    # needs)
     ("body density 0.1 % of the fluid", "sphere",
      replace(DYNAMIC, "rhoObject       1120;", "rhoObject 1.12;"),
      ["dynamicMeshDict", "'rhoObject'", "rhoObject 1.12", "0.115", "970",
@@ -266,7 +236,12 @@ MISTAKES = [
            replace("0/alpha.a", "internalField   uniform 0;",
                    "internalField   uniform 0.55;"),
            replace("constant/transportProperties", "rho     970;",
-                   "rho     2500;")),
+                   "rho     2500;"),
+           replace("system/fvSchemes", "    div(phi.b,U.b)  Gauss linear;",
+                   "    div(phi.b,U.b)  Gauss linear;\n"
+                   "    div(phi,alpha)  Gauss upwind;\n"
+                   "    div(phir,alpha) Gauss upwind;\n"
+                   "    div(phi.a,U.a)  Gauss upwind;")),
      ["dynamicMeshDict", "'rhoObject'", "rhoObject 15", "0.828", "1811",
       "at least 1 %"]),
     ("innerDistance >= outerDistance", "sphere",

@@ -1,5 +1,7 @@
-"""sedFoam's case conventions read by the closures (utility sedClosureTable,
-the same library as overSedDyMFoam):
+"""sedFoam's case conventions.
+
+Read by the closures (utility sedClosureTable, the same library as
+overSedDyMFoam):
 
 - dimensioned entries 'key [dims] value;' and 'key name [dims] value;' give
   the same closures, bit for bit, as plain numbers; a wrong dimension set is
@@ -8,14 +10,32 @@ the same library as overSedDyMFoam):
 - FrictionModel Coulomb is mu(I) with mu2 = mus (a log line says so);
 - a sedFoam model that this solver does not have is reported as such, with
   the nearest valid model.
+
+Read by overSedDyMFoam:
+
+- the mass of sedFoam's dynamicMeshDict, the buoyancy-reduced
+  (rho_s - rho_f) V with 'rho rhoInf', falls as the same body given by its
+  density (rhoObject), on the falling sphere M0 of smallCases; 'mass'
+  without 'rho rhoInf', or with massConvention real, is the real mass; a
+  bad massConvention, or buoyancyReduced on patches that do not enclose a
+  body, is a FatalIOError; sedFoam's cylinder mass gives 2500 kg/m3 on a
+  0.01 m deep mesh;
+- system/fvSchemes with 'default none': every missing term of the solver
+  is reported in one FatalIOError; the list is that of the terms OpenFOAM
+  looks up in the runs of the templates (with the fvSchemes debug switch),
+  a case with exactly the listed terms runs, and README.md documents them.
 """
 
 import re
+import shutil
 
 import numpy as np
 import pytest
 
-from conftest import copy_case, run
+from conftest import PROJECT, copy_case, run
+from oversed.body import read_state
+from smallCases import (CYLINDER_TUTORIAL, build_sphere, build_templates,
+                        copy, edit, set_controls, time_dirs)
 from test_closures import states, write_case, write_states
 
 # The plain entries of test_closures.write_case and sedFoam's dimensioned
@@ -200,3 +220,355 @@ def test_unknown_model_is_not_called_sedfoam(tmp_path):
     assert "Unknown FrictionModel type MuJ" in fatal
     assert "sedFoam model" not in fatal
     assert "Coulomb" in fatal
+
+
+# The buoyancy-reduced mass of sedFoam's dynamicMeshDict ---------------------
+
+RHO_F, RHO_S = 970.0, 1120.0        # silicone oil, nylon sphere (rhoObject)
+DYNAMIC = "constant/dynamicMeshDict"
+RHO_OBJECT = "rhoObject       1120;"
+
+
+@pytest.fixture(scope="module")
+def sphere(tmp_path_factory):
+    """The falling sphere M0, 3 steps of 1e-4 s, 17 digits in the log."""
+    case = build_sphere(tmp_path_factory.mktemp("massConvention"))
+    set_controls(case, endTime="3e-4", deltaT="1e-4", adjustTimeStep="no",
+                 writeControl="timeStep", writeInterval="1",
+                 writePrecision="17")
+    return case
+
+
+def run_body(case):
+    """Run the solver; the log and the body state of the last step."""
+    out = run("overSedDyMFoam", case, log="log.overSedDyMFoam",
+              timeout=120).stdout
+    state = read_state(case)
+    assert len(state["t"]) == 3
+    return out, {key: value[-1] for key, value in state.items()}
+
+
+@pytest.fixture(scope="module")
+def reference(sphere, tmp_path_factory):
+    """The sphere as rhoObject 1120: its log, the body that the solver took
+    from the patches (volume, centre of mass, moments) and its last state."""
+    case = copy(sphere, tmp_path_factory.mktemp("rhoObject") / "case")
+    out, state = run_body(case)
+    m = re.search(r"Body from the geometry of .*?volume (\S+), mass (\S+), "
+                  r"centre of mass \(([^)]*)\), moment of inertia \(([^)]*)\)",
+                  out)
+    return {"V": float(m.group(1)), "mass": float(m.group(2)),
+            "centre": m.group(3), "inertia": m.group(4), "state": state}
+
+
+def with_mass(sphere, reference, path, entries):
+    """The sphere with the body given by 'mass' (and the reference's centre
+    of mass and moments) instead of rhoObject, plus the entries."""
+    case = copy(sphere, path)
+    edit(case / DYNAMIC, RHO_OBJECT,
+         f"centreOfMass ({reference['centre']});\n"
+         f"    momentOfInertia ({reference['inertia']});\n    {entries}")
+    return case
+
+
+def velocity_difference(state, reference):
+    """Relative difference of the fall velocity w after 3 steps."""
+    w_ref = reference["state"]["w"]
+    assert w_ref < 0, "the reference sphere must fall"
+    return abs(state["w"] - w_ref) / abs(w_ref)
+
+
+def body_mass_line(out):
+    lines = [l for l in out.splitlines() if l.startswith("Body mass:")]
+    assert len(lines) == 1, lines
+    return lines[0]
+
+
+def test_sedfoam_reduced_mass_falls_as_rhoObject(sphere, reference,
+                                                  tmp_path):
+    """sedFoam's 'mass (rho_s - rho_f) V; rho rhoInf; rhoInf 970;': the real
+    mass mass + rho_f V, the sphere falls as rhoObject 1120."""
+    V = reference["V"]
+    case = with_mass(sphere, reference, tmp_path / "case",
+                     f"mass {(RHO_S - RHO_F) * V!r}; rho rhoInf; "
+                     f"rhoInf {RHO_F:g};")
+    out, state = run_body(case)
+    line = body_mass_line(out)
+    print(line)
+    assert "massConvention buoyancyReduced (the default with sedFoam's " \
+        "'rho rhoInf')" in line
+    m = re.search(r"rho_f (\S+) and V (\S+) of the patches: real mass (\S+), "
+                  r"body density (\S+)", line)
+    assert float(m.group(1)) == RHO_F
+    assert float(m.group(2)) == pytest.approx(V, rel=1e-14)
+    assert float(m.group(3)) == pytest.approx(reference["mass"], rel=1e-13)
+    assert float(m.group(4)) == pytest.approx(RHO_S, rel=1e-13)
+    dw = velocity_difference(state, reference)
+    print(f"w = {state['w']:.17g}, rhoObject: {reference['state']['w']:.17g}"
+          f", relative difference {dw:.3g}")
+    assert dw < 1e-6
+
+
+def test_mass_without_rho_rhoInf_is_the_real_mass(sphere, reference,
+                                                  tmp_path):
+    """'mass' alone is the real mass: 1120 V falls as rhoObject 1120, and
+    sedFoam's reduced mass without 'rho rhoInf' (a body of 150 kg/m3 then)
+    rises, so that the convention decides the result."""
+    V = reference["V"]
+    real = with_mass(sphere, reference, tmp_path / "real",
+                     f"mass {RHO_S * V!r};")
+    out, state = run_body(real)
+    assert "massConvention real (the default without sedFoam's " \
+        "'rho rhoInf')" in body_mass_line(out)
+    assert velocity_difference(state, reference) < 1e-6
+
+    light = with_mass(sphere, reference, tmp_path / "light",
+                      f"mass {(RHO_S - RHO_F) * V!r};")
+    _, state = run_body(light)
+    print(f"reduced mass read as the real mass: w = {state['w']:.3g}")
+    assert state["w"] > 0
+
+
+def test_massConvention_real_with_rho_rhoInf(sphere, reference, tmp_path):
+    """massConvention real overrides the default of 'rho rhoInf'."""
+    case = with_mass(sphere, reference, tmp_path / "case",
+                     f"mass {RHO_S * reference['V']!r}; rho rhoInf; "
+                     f"rhoInf {RHO_F:g}; massConvention real;")
+    out, state = run_body(case)
+    assert "massConvention real (given): 'mass' " in body_mass_line(out)
+    assert velocity_difference(state, reference) < 1e-6
+
+
+def split_patch(case, patch, lower):
+    """Split a patch of constant/polyMesh/boundary into two of half its
+    faces each (the second one named lower), with a pointDisplacement entry
+    for the new one."""
+    path = case / "constant" / "polyMesh" / "boundary"
+    text = path.read_text()
+    m = re.search(r"(\n\s*%s\s*\{[^}]*?nFaces\s+)(\d+);(\s*startFace\s+)(\d+);"
+                  r"([^}]*\})" % re.escape(patch), text)
+    n, start = int(m.group(2)), int(m.group(4))
+    first = f"{m.group(1)}{n // 2};{m.group(3)}{start};{m.group(5)}"
+    second = (f"\n    {lower}\n    {{\n        type            wall;\n"
+              f"        nFaces          {n - n // 2};\n"
+              f"        startFace       {start + n // 2};\n    }}")
+    text = text[:m.start()] + first + second + text[m.end():]
+    count = re.search(r"\n(\d+)\n\(", text)
+    text = (text[:count.start(1)] + str(int(count.group(1)) + 1)
+            + text[count.end(1):])
+    path.write_text(text)
+    edit(case / "0" / "pointDisplacement", "boundaryField\n{",
+         "boundaryField\n{\n    %s { type fixedValue; value uniform (0 0 0); }"
+         % lower)
+
+
+def solver_refused(case):
+    """overSedDyMFoam stops with one FatalIOError before the first step."""
+    proc = run("overSedDyMFoam", case, log="log.overSedDyMFoam", check=False,
+               timeout=60)
+    out = proc.stdout
+    assert proc.returncode != 0, "accepted"
+    assert out.count("FOAM FATAL IO ERROR") == 1, out[-3000:]
+    assert "printStack" not in out and "sigFpe" not in out, out[-3000:]
+    assert time_dirs(case) == []
+    return out[out.find("FOAM FATAL"):]
+
+
+@pytest.mark.parametrize("mistake", ["bad value", "open body", "rhoObject"])
+def test_massConvention_refused(sphere, reference, tmp_path, mistake):
+    """A value that is not a convention; buoyancyReduced (the default of
+    'rho rhoInf') on patches that do not enclose the body (half the sphere);
+    massConvention with rhoObject."""
+    reduced = (f"mass {(RHO_S - RHO_F) * reference['V']!r}; rho rhoInf; "
+               f"rhoInf {RHO_F:g};")
+    if mistake == "rhoObject":
+        case = copy(sphere, tmp_path / "case")
+        edit(case / DYNAMIC, RHO_OBJECT, RHO_OBJECT + " massConvention real;")
+        expected = ["'massConvention'", "'rhoObject'",
+                    "2(real buoyancyReduced)", "only with 'mass'"]
+    else:
+        case = with_mass(sphere, reference, tmp_path / "case", reduced + (
+            " massConvention reduced;" if mistake == "bad value" else ""))
+        expected = ["massConvention", "valid: ", "2(real buoyancyReduced)"]
+    if mistake == "open body":
+        split_patch(case, "sphere", "sphereLower")
+        expected += ["massConvention buoyancyReduced", "'rho rhoInf'",
+                     "do not enclose a body", "massConvention real"]
+    if mistake == "bad value":
+        expected += ["Invalid value 'reduced' for keyword 'massConvention'"]
+    fatal = solver_refused(case)
+    print(fatal)
+    assert "dynamicMeshDict.sixDoFRigidBodyMotionCoeffs" in fatal
+    missing = [s for s in expected if s not in fatal]
+    assert not missing, f"{missing} not in:\n{fatal}"
+
+
+CYLINDER_DYNAMIC = """FoamFile { version 2.0; format ascii; class dictionary; object dynamicMeshDict; }
+dynamicFvMesh       dynamicMotionSolverFvMesh;
+motionSolverLibs    (sixDoFRigidBodyMotionSedFoam);
+motionSolver        sixDoFRigidBodyMotion;
+sixDoFRigidBodyMotionCoeffs
+{
+    patches         (cylinder);
+    innerDistance   0.001;
+    outerDistance   0.024;
+    // sedFoam's convention: (rho_s - rho_f) pi R^2 span, R = 3.3 d/2
+    mass            0.000471483;
+    rho             rhoInf;
+    rhoInf          2500;
+    centreOfMass    (0.06375 0.02979 0.005);
+    momentOfInertia (1e-9 1e-9 1e-9);
+    solver          { type Newmark; }
+}
+"""
+
+
+def test_sedfoam_cylinder_mass_on_a_10mm_deep_mesh(tmp_path):
+    """sedFoam's cylinder: mass (2500 - 50) pi R^2 0.01 m with rhoInf 2500
+    and phaseb rho 50 is a body of 2500 kg/m3 (rho_f is phaseb/rho, not
+    rhoInf) on the M0 cylinder mesh made 0.01 m deep; the volume is that of
+    the slab (the inscribed polygon of the mesh, slightly below pi R^2)."""
+    case = tmp_path / "cylinder"
+    case.mkdir()
+    for sub in ("system", "constant", "0.orig"):
+        shutil.copytree(CYLINDER_TUTORIAL / sub, case / sub)
+    shutil.copytree(case / "0.orig", case / "0")
+    (case / DYNAMIC).write_text(CYLINDER_DYNAMIC)
+    run(f"./setMesh -case '{case}' M0", CYLINDER_TUTORIAL)
+    run("blockMesh", case, log="log.blockMesh")
+    run("transformPoints -scale '(1 1 6.666666666666667)'", case,
+        log="log.transformPoints")
+    set_controls(case, endTime="0", startFrom="startTime")
+    out = run("overSedDyMFoam", case, log="log.overSedDyMFoam",
+              timeout=120).stdout
+    line = body_mass_line(out)
+    print(line)
+    m = re.search(r"'mass' (\S+) read as .* rho_f (\S+) and V (\S+) of the "
+                  r"patches: real mass (\S+), body density (\S+)", line)
+    mass, rho_f, V, real, rho = (float(g) for g in m.groups())
+    R, span = 3.3 * 1.5e-3 / 2, 0.01
+    assert mass == pytest.approx((2500 - 50) * np.pi * R**2 * span, rel=1e-6)
+    assert rho_f == 50
+    assert V == pytest.approx(np.pi * R**2 * span, rel=5e-3)
+    assert V < np.pi * R**2 * span
+    assert real == pytest.approx(mass + rho_f * V, rel=1e-12)
+    assert rho == pytest.approx(2500, rel=5e-3)
+
+
+# fvSchemes with 'default none' ---------------------------------------------
+
+SECTIONS = ("ddtSchemes", "gradSchemes", "divSchemes", "laplacianSchemes",
+            "interpolationSchemes", "snGradSchemes")
+
+# Gradients that only some schemes need (the limiters of limitedLinear01 and
+# limitedLinearV, the non-orthogonal correction): listed whatever the
+# case's scheme, so a run with upwind does not look them all up
+SCHEME_GRADIENTS = {"grad(alpha.a)", "grad(alpha.b)", "grad(U.a)", "grad(pa)",
+                    "grad(pS)", "grad(pcorr)"}
+
+
+@pytest.fixture(scope="module")
+def scheme_templates(tmp_path_factory):
+    """The templates of test_badInput.py: the settling column (sediment,
+    contact pressure), the same with the mu(I) rheology, the falling sphere
+    (fluid only, moving mesh, correctPhi)."""
+    return build_templates(tmp_path_factory.mktemp("schemeTemplates"))
+
+
+def test_default_none_reports_every_missing_term(scheme_templates, tmp_path):
+    """The column's divSchemes (default none) without two of its terms, and
+    with sedFoam's name of one of them: both are reported in one message,
+    with the line to add, and sedFoam's name as an entry not used."""
+    case = copy(scheme_templates["column"], tmp_path / "case")
+    schemes = case / "system" / "fvSchemes"
+    edit(schemes, "    div(phir,alpha) Gauss upwind;\n", "")
+    edit(schemes, "    div(phi.a,U.a) Gauss upwind;\n",
+         "    div(phia,Ua) Gauss upwind;\n")
+    fatal = solver_refused(case)
+    print(fatal)
+    assert re.search(r"2 terms of overSedDyMFoam missing from \S*"
+                     r"/system/fvSchemes\"", fatal)
+    assert "divSchemes (no default scheme): 2 of 5 terms missing, add" in fatal
+    assert re.search(r"\n {8}div\(phir,alpha\) Gauss upwind;", fatal)
+    assert re.search(r"\n {8}div\(phi\.a,U\.a\) Gauss upwind;", fatal)
+    unused = re.search(r"divSchemes entries not used with the options of "
+                       r"this case \(e\.g\. sedFoam's names\): \d+\((.*)\)\n",
+                       fatal)
+    assert "div(phia,Ua)" in unused.group(1).split()
+    assert "div(phi.b,U.b)" not in unused.group(1).split()
+    assert "file: " in fatal and "system/fvSchemes" in fatal
+    # the other sections have a default: nothing reported for them
+    assert fatal.count("(no default scheme)") == 1
+
+
+def listed_terms(fatal):
+    """{section: [(term, scheme)]} of the message."""
+    terms, section = {}, None
+    for line in fatal.splitlines():
+        m = re.match(r" {4}(\w+) \(no default scheme\)", line)
+        if m:
+            section = m.group(1)
+            terms[section] = []
+            continue
+        m = re.match(r" {8}(\S+) (.*?);    // ", line)
+        if m and section:
+            terms[section].append((m.group(1), m.group(2)))
+    return terms
+
+
+def schemes_text(other, terms):
+    return other + "\n" + "\n".join(
+        f"{s}\n{{\n    default none;\n"
+        + "".join(f"    {n} {scheme};\n" for n, scheme in terms.get(s, []))
+        + "}" for s in SECTIONS) + "\n"
+
+
+def lookups(out):
+    """(section, term) of every scheme that OpenFOAM looked up."""
+    found = set()
+    for line in out.splitlines():
+        m = re.match(r"Lookup (\w+)Scheme for (\S+)$", line)
+        if m and m.group(1) != "fluxRequired":
+            found.add((m.group(1) + "Schemes", m.group(2)))
+    return found
+
+
+@pytest.mark.parametrize("template", ["column", "rheology", "sphere"])
+def test_listed_terms_are_those_the_solver_uses(scheme_templates, tmp_path,
+                                                template):
+    """All six sections 'default none' and empty: the message lists the
+    solver's terms.  A case with exactly those terms (and the suggested
+    schemes) runs, and OpenFOAM looks up no other term (fvSchemes debug
+    switch, from a user controlDict); the listed terms it does not look up
+    are gradients of some schemes only.  README.md has every term."""
+    case = copy(scheme_templates[template], tmp_path / "case")
+    schemes = case / "system" / "fvSchemes"
+    other = schemes.read_text()
+    for section in SECTIONS:
+        other = re.sub(section + r"\s*\{[^{}]*\}", "", other)
+    schemes.write_text(schemes_text(other, {}))
+    terms = listed_terms(solver_refused(case))
+    listed = {(s, n) for s in terms for n, _ in terms[s]}
+    assert ("divSchemes", "div(phi.b,U.b)") in listed
+
+    schemes.write_text(schemes_text(other, terms))
+    home = tmp_path / "home"
+    (home / ".OpenFOAM").mkdir(parents=True)
+    (home / ".OpenFOAM" / "controlDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; "
+        "object controlDict; }\nDebugSwitches { fvSchemes 1; }\n")
+    out = run("overSedDyMFoam", case, log="log.overSedDyMFoam", timeout=120,
+              env={"HOME": str(home)}).stdout
+    assert len(time_dirs(case)) == 3
+    used = lookups(out)
+    assert used, "no 'Lookup ...Scheme' lines: debug switch not applied"
+    assert used <= listed, f"looked up, not listed: {sorted(used - listed)}"
+    unused = {n for _, n in listed - used}
+    print(template, len(listed), "listed, not looked up:", sorted(unused))
+    assert unused <= SCHEME_GRADIENTS, unused
+
+    readme = (PROJECT / "README.md").read_text()
+    section = readme[readme.index("### fvSchemes without a default scheme"):]
+    section = section[:section.index("\n### ", 1)]
+    undocumented = [n for _, n in listed if f"`{n}`" not in section]
+    assert not undocumented, undocumented

@@ -22,7 +22,6 @@ License
 #include "points0MotionSolver.H"
 #include "pointIOField.H"
 #include "forcesSed.H"
-#include "rigidBodyGeometry.H"
 #include "sedimentChecks.H"
 #include "mathematicalConstants.H"
 
@@ -49,6 +48,17 @@ namespace Foam
         sixDoFRigidBodyMotion
     );
 }
+
+
+const Foam::Enum
+<
+    Foam::sixDoFRigidBodyMotionSedSolver::massConventionType
+>
+Foam::sixDoFRigidBodyMotionSedSolver::massConventionNames
+({
+    { massConventionType::real, "real" },
+    { massConventionType::buoyancyReduced, "buoyancyReduced" },
+});
 
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -194,6 +204,181 @@ const Foam::IOdictionary& checkMeshFields
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+Foam::rigidBodyGeometry Foam::sixDoFRigidBodyMotionSedSolver::undisplacedBody
+(
+    const polyMesh& mesh,
+    const labelUList& patchIDs
+)
+{
+    // The undisplaced mesh (points0) gives the initial centre of mass of the
+    // motion, and the same volume to the last digit, on a restart from a
+    // moved mesh too
+    const pointIOField points0(points0MotionSolver::points0IO(mesh));
+    return rigidBodyGeometry(mesh, patchIDs, points0);
+}
+
+
+Foam::dictionary Foam::sixDoFRigidBodyMotionSedSolver::forcesSedDict
+(
+    const dictionary& forcesDict,
+    const wordRes& patches,
+    const point& CofR
+)
+{
+    dictionary dict(forcesDict);
+    dict.set("type", functionObjects::forcesSed::typeName);
+    dict.set("patches", patches);
+    dict.set("CofR", CofR);
+    dict.set("log", debug > 0);
+    dict.set("writeToFile", false);
+
+    return dict;
+}
+
+
+Foam::sixDoFRigidBodyMotionSedSolver::massConventionType
+Foam::sixDoFRigidBodyMotionSedSolver::massConvention(const dictionary& coeffs)
+{
+    if (coeffs.found("massConvention"))
+    {
+        const word name(coeffs.get<word>("massConvention"));
+
+        if (!massConventionNames.found(name))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "Invalid value '" << name << "' for keyword"
+                << " 'massConvention' in " << coeffs.name() << nl
+                << "    valid: one of "
+                << flatOutput(massConventionNames.names())
+                << " (real: 'mass' is the real mass; buoyancyReduced: 'mass'"
+                << " is sedFoam's (rho_body - rho_f) V)" << nl
+                << exit(FatalIOError);
+        }
+
+        return massConventionNames[name];
+    }
+
+    // sedFoam's dynamicMeshDict gives its buoyancy-reduced mass with this
+    // pair (the density of the stock kinematic force, which sedFoam does
+    // not use either)
+    if (coeffs.found("rho"))
+    {
+        const ITstream& rho = coeffs.lookup("rho");
+        if
+        (
+            rho.size() == 1
+         && rho[0].isWord()
+         && rho[0].wordToken() == "rhoInf"
+        )
+        {
+            return massConventionType::buoyancyReduced;
+        }
+    }
+
+    return massConventionType::real;
+}
+
+
+Foam::dictionary Foam::sixDoFRigidBodyMotionSedSolver::massCoefficients
+(
+    const polyMesh& mesh,
+    const dictionary& coeffs
+)
+{
+    const massConventionType convention = massConvention(coeffs);
+    const word conventionName(massConventionNames[convention]);
+
+    const char* why = "given";
+    if (!coeffs.found("massConvention"))
+    {
+        why =
+            convention == massConventionType::real
+          ? "the default without sedFoam's 'rho rhoInf'"
+          : "the default with sedFoam's 'rho rhoInf'";
+    }
+
+    // Without a mass the stock body reports the missing keyword
+    if (!coeffs.found("mass"))
+    {
+        return coeffs;
+    }
+
+    const scalar mass = coeffs.get<scalar>("mass");
+
+    if (convention == massConventionType::real)
+    {
+        Info<< "Body mass: massConvention " << conventionName << " (" << why
+            << "): 'mass' " << mass << " is the real mass" << endl;
+
+        return coeffs;
+    }
+
+    const wordRes patches(coeffs.get<wordRes>("patches"));
+    const rigidBodyGeometry body
+    (
+        undisplacedBody
+        (
+            mesh,
+            mesh.boundaryMesh().patchSet(patches).sortedToc()
+        )
+    );
+
+    if (!body.closed())
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "'massConvention " << conventionName << "' (" << why
+            << ") in " << coeffs.name() << ": the real mass"
+            << " mass + rho_f V needs the volume V enclosed by the 'patches' "
+            << flatOutput(patches) << ", which do not enclose a body"
+            << " (|sum Sf|/sum|Sf| = " << body.openness() << ", V = "
+            << body.volume() << ")" << nl
+            << "    The conventions of 'mass': real, the body's real mass"
+            << " (the buoyancy is a force of forcesSed); buoyancyReduced,"
+            << " sedFoam's (rho_body - rho_f) V." << nl
+            << "    valid: massConvention one of "
+            << flatOutput(massConventionNames.names())
+            << "; buoyancyReduced only for patches that enclose the body,"
+            << " otherwise the real mass with massConvention real" << nl
+            << exit(FatalIOError);
+    }
+
+    // rho_f of the buoyancy (forcesSed: rhoFluid of 'forces', else phaseb/rho
+    // of constant/transportProperties), so that weight minus buoyancy is
+    // sedFoam's mass g
+    const functionObjects::forcesSed forces
+    (
+        "forcesSed",
+        mesh,
+        forcesSedDict(coeffs.subOrEmptyDict("forces"), patches, Zero),
+        false
+    );
+    const scalar rhoFluid = forces.rhoFluid();
+    const scalar V = body.volume();
+    const scalar realMass = mass + rhoFluid*V;
+
+    if (!(realMass > 0))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Invalid 'mass' " << mass << " in " << coeffs.name()
+            << " with massConvention " << conventionName << " (" << why
+            << "): the real mass mass + rho_f V = " << realMass << nl
+            << "    valid: mass > -rho_f V = " << -rhoFluid*V
+            << " (rho_f " << rhoFluid << ", V " << V << ")" << nl
+            << exit(FatalIOError);
+    }
+
+    Info<< "Body mass: massConvention " << conventionName << " (" << why
+        << "): 'mass' " << mass << " read as (rho_body - rho_f) V with rho_f "
+        << rhoFluid << " and V " << V << " of the patches: real mass "
+        << realMass << ", body density " << realMass/V << endl;
+
+    dictionary dict(coeffs);
+    dict.set("mass", realMass);
+
+    return dict;
+}
+
+
 Foam::dictionary Foam::sixDoFRigidBodyMotionSedSolver::bodyCoefficients
 (
     const polyMesh& mesh,
@@ -217,7 +402,7 @@ Foam::dictionary Foam::sixDoFRigidBodyMotionSedSolver::bodyCoefficients
 
     if (!coeffs.found("rhoObject"))
     {
-        return coeffs;
+        return massCoefficients(mesh, coeffs);
     }
 
     if (coeffs.found("mass"))
@@ -228,16 +413,23 @@ Foam::dictionary Foam::sixDoFRigidBodyMotionSedSolver::bodyCoefficients
             << exit(FatalIOError);
     }
 
+    if (coeffs.found("massConvention"))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "'massConvention' given with 'rhoObject' in " << coeffs.name()
+            << nl << "    valid: massConvention "
+            << flatOutput(massConventionNames.names()) << " only with 'mass'"
+            << " (rhoObject: mass = rhoObject V, the real mass)" << nl
+            << exit(FatalIOError);
+    }
+
     const scalar rhoObject = sediment::readPositive(coeffs, "rhoObject");
 
     const labelList patchIDs
     (
         mesh.boundaryMesh().patchSet(patches).sortedToc()
     );
-    // The body as it is in the undisplaced mesh (points0): the initial
-    // centre of mass of the motion, also on a restart from a moved mesh
-    const pointIOField points0(points0MotionSolver::points0IO(mesh));
-    const rigidBodyGeometry body(mesh, patchIDs, points0);
+    const rigidBodyGeometry body(undisplacedBody(mesh, patchIDs));
 
     if (!body.closed())
     {
@@ -614,14 +806,13 @@ void Foam::sixDoFRigidBodyMotionSedSolver::solve()
     if (!test_)
     {
         // Eqs. 17-21 about the current centre of rotation
-        dictionary dict(forcesDict_);
-        dict.set("type", functionObjects::forcesSed::typeName);
-        dict.set("patches", patches_);
-        dict.set("CofR", motion_.centreOfRotation());
-        dict.set("log", debug > 0);
-        dict.set("writeToFile", false);
-
-        functionObjects::forcesSed forces("forcesSed", db(), dict, false);
+        functionObjects::forcesSed forces
+        (
+            "forcesSed",
+            db(),
+            forcesSedDict(forcesDict_, patches_, motion_.centreOfRotation()),
+            false
+        );
         forces.calcForcesMoment();
         if (debug)
         {

@@ -32,8 +32,28 @@ Description
     the body m g (Eq. 22) is added with the real mass m of the coefficient
     dictionary, as the stock solver does, so that Eq. 23 reads
     F = f_f + f_p + f_nu + f_fric + f_b + m g = m a.
-    Give the body's real mass: the buoyancy is a force here (the sedFoam
-    tutorials' buoyancy-reduced mass would give a too light inertia).
+
+    The mass m is the body's real mass, the buoyancy being a force here.
+    sedFoam's dynamicMeshDict gives instead its buoyancy-reduced mass
+    (rho_body - rho_f) V together with the pair 'rho rhoInf; rhoInf ...';
+    read as the real mass it would make a falling body rise.  So 'mass'
+    follows massConvention:
+    - real (the default without 'rho rhoInf'): m = mass;
+    - buoyancyReduced (the default with 'rho rhoInf'): m = mass + rho_f V,
+      with rho_f the fluid density of the buoyancy (forcesSed: rhoFluid of
+      'forces', else phaseb/rho of constant/transportProperties; not
+      rhoInf, whose value is not used) and V the volume enclosed by the
+      patches, which must then enclose the body (FatalIOError otherwise).
+    A log line gives the convention applied and, for buoyancyReduced, the
+    mass read, rho_f, V, the real mass and the body density m/V.
+    momentOfInertia is the real one in both conventions (as sedFoam's
+    falling sphere gives it: (2/5) m R^2 of the real mass).
+    In a 2-D case (one cell deep) V is the volume of the slab of the mesh,
+    the body's cross-section times the depth of the mesh, and mass,
+    rhoObject V and momentOfInertia are those of that slab: a mass per
+    metre of span is multiplied by the depth.  E.g. sedFoam's cylinder,
+    mass (2500 - 50) pi (4.95e-3/2)^2 0.01 = 0.000471483 kg with rho_f 50,
+    is a body of density 2500 kg/m3 on a mesh 0.01 m deep.
     With rhoObject instead of mass, the mass rhoObject V, the centre of mass
     and (unless given) the principal moments of inertia and their axes are
     those of the homogeneous body enclosed by the patches, so that weight
@@ -103,7 +123,8 @@ Usage
         patches        | Body patches, must exist                 | yes      |
         innerDistance  | Rigid-motion distance from the body, >= 0 | yes     |
         outerDistance  | Distance where the motion vanishes, > innerDistance | yes |
-        mass           | Real body mass [kg], > 0, at least 1 % of the medium's mass in V | or rhoObject |
+        mass           | Body mass [kg] in the convention massConvention; the real mass > 0 and at least 1 % of the medium's mass in V | or rhoObject |
+        massConvention | How 'mass' is read: real (the real mass) or buoyancyReduced (sedFoam's (rho_body - rho_f) V); not with rhoObject | no | buoyancyReduced with 'rho rhoInf', else real
         rhoObject      | Body density [kg/m3], > 0 and at least 1 % of the medium's (alpha rho_s + (1 - alpha) rho_f on the body): mass = rhoObject V of the patch-enclosed volume | or mass |
         momentOfInertia | Principal moments [kg m2], > 0          | yes, unless rhoObject | from geometry
         centreOfMass   | Initial centre of mass                   | yes, unless rhoObject | centroid
@@ -113,7 +134,8 @@ Usage
         forces         | Sub-dictionary passed to forcesSed (field names, rhoFluid) | no | empty
         addedMassCoefficient | C_a of the added-mass estimate of the body update, >= 0 (0.5 sphere, 1 cylinder) | no | 0
         implicitCoupling | Implicit coupling with the medium's stiffness and damping (implicitBodyCoupling.H) | no | off
-        rho, rhoInf    | Stock keys of kinematic solvers: ignored (the pressures are dynamic) | no |
+        rho            | Stock key of kinematic solvers (the pressures are dynamic here): 'rho rhoInf', sedFoam's pair, selects massConvention buoyancyReduced by default; otherwise ignored | no |
+        rhoInf         | Stock key of kinematic solvers: its value is not used (rho_f is phaseb/rho) | no |
     \endtable
     A body less dense than 1 % of the medium around it (alpha rho_s +
     (1 - alpha) rho_f on its patches, forcesSed::mediumDensity) is a
@@ -150,7 +172,9 @@ SourceFiles
 #include "displacementMotionSolver.H"
 #include "sixDoFRigidBodyMotion.H"
 #include "implicitBodyCoupling.H"
+#include "rigidBodyGeometry.H"
 #include "writeFile.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -166,6 +190,21 @@ class sixDoFRigidBodyMotionSedSolver
     public displacementMotionSolver,
     public functionObjects::writeFile
 {
+public:
+
+    //- How the 'mass' of the coefficients is read
+    enum class massConventionType
+    {
+        real,               //!< The real mass of the body
+        buoyancyReduced     //!< sedFoam's (rho_body - rho_f) V
+    };
+
+    //- Names of the mass conventions
+    static const Enum<massConventionType> massConventionNames;
+
+
+private:
+
     // Private Data
 
         //- The body coefficients, with mass, centre of mass and moment of
@@ -232,8 +271,34 @@ class sixDoFRigidBodyMotionSedSolver
 
     // Private Member Functions
 
-        //- Check the patches; the coefficients with the body properties
-        //- from the geometry of the patches when rhoObject is given
+        //- The body enclosed by the patches in the undisplaced mesh
+        static rigidBodyGeometry undisplacedBody
+        (
+            const polyMesh& mesh,
+            const labelUList& patchIDs
+        );
+
+        //- The dictionary of forcesSed for the body patches
+        static dictionary forcesSedDict
+        (
+            const dictionary& forcesDict,
+            const wordRes& patches,
+            const point& CofR
+        );
+
+        //- massConvention: the key if given (checked), else the default
+        static massConventionType massConvention(const dictionary& coeffs);
+
+        //- The coefficients with the real mass for the mass convention
+        static dictionary massCoefficients
+        (
+            const polyMesh& mesh,
+            const dictionary& coeffs
+        );
+
+        //- Check the patches; the coefficients with the real mass, and
+        //- with the body properties from the geometry of the patches when
+        //- rhoObject is given
         static dictionary bodyCoefficients
         (
             const polyMesh& mesh,

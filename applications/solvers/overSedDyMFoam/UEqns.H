@@ -29,7 +29,7 @@ const auto continuitySource =
     tUbEqn =
     (
         fvm::ddt(Ub)
-      + fvm::div(phib, Ub, "div(phi.b,U.b)")
+      + fvm::div(phib, Ub, schemeTerms::UbConvection())
       - rBeta
        *(
             fvm::laplacian(fvc::interpolate(nuEffb), Ub)
@@ -53,12 +53,12 @@ if (sedimentPresent)
     tUaEqn =
     (
         fvm::ddt(Ua)
-      + fvm::div(phia, Ua, "div(phi.a,U.a)")
+      + fvm::div(phia, Ua, schemeTerms::UaConvection())
       - continuitySource(phia, Ua)
       + fvm::Sp(beta*K/rhoa, Ua)
     );
 
-    if (friction.active() || nua.value() > 0)
+    if (sedimentStress)
     {
         const volScalarField nuaTotal(alpha*nua + nuFra);
 

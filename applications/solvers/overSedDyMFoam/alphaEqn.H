@@ -9,9 +9,9 @@
 // added implicitly and removed explicitly at the current alpha, so it only
 // damps the change of alpha within a time step and vanishes at convergence.
 {
-    const word alphaScheme("div(phi,alpha)");
-    const word alpharScheme("div(phir,alpha)");
-    const word alphaPpScheme("laplacian(alphaPpDiffusivity,alpha)");
+    const word alphaScheme(schemeTerms::alphaConvection());
+    const word alpharScheme(schemeTerms::alphaRelativeConvection());
+    const word alphaPpScheme(schemeTerms::alphaContactFlux());
 
     const surfaceScalarField phir("phir", phia - phib);
 

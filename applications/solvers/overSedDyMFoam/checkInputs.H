@@ -19,7 +19,11 @@ Description
       keywords, maxVelocity > 0, maxNonConvergedSteps an integer >= 0;
       deltaT > 0, and with adjustTimeStep maxCo, maxAlphaCo, maxDeltaT > 0;
     - the boundary values of alpha.a lie in [0, alphaMax] (checkAlpha.H
-      checks the internal field).
+      checks the internal field);
+    - system/fvSchemes: the sections without a default scheme ('default
+      none') give every term that the solver uses with the options of the
+      case (schemeTerms.H), all missing terms reported at once.  Included
+      before the first field operation, which would look up a term.
 
     (The fields the mesh itself needs, pointDisplacement and on an overset
     mesh zoneID, are checked by the motion solver
@@ -74,6 +78,46 @@ Description
         sediment::readPositive(controlDict, "maxCo", 1);
         sediment::readPositive(controlDict, "maxAlphaCo", 1);
         sediment::readPositive(controlDict, "maxDeltaT", GREAT);
+    }
+
+    // The terms of system/fvSchemes for the options of the case
+    {
+        schemeTerms::caseOptions options;
+        options.sediment = sedimentPresent;
+        options.sedimentStress = sedimentPresent && sedimentStress;
+        options.contactPressure = sedimentPresent && contactPressure->active();
+        options.particlePressure =
+            sedimentPresent
+         && (contactPressure->active() || shearPressure.active());
+        options.dilatancy =
+            sedimentPresent && shearPressure.active() && rheology.dilatancy();
+        options.alphaDiffusion =
+            sedimentPresent && alphaDiffusion.value() > 0;
+        // The PIMPLE switches with the defaults of readControls.H (whose
+        // variables the -postProcess mode of createFields.H does not have)
+        options.movingMesh = mesh.dynamic();
+        options.correctPhi =
+            mesh.dynamic()
+         && pimple.dict().lookupOrDefault("correctPhi", mesh.dynamic());
+        options.ddtCorr = pimple.dict().lookupOrDefault("ddtCorr", true);
+
+        // The body's forcesSed, or one of the function objects
+        options.bodyForces = (bodyMotion != nullptr);
+        const dictionary& functions = controlDict.subOrEmptyDict("functions");
+        for (const entry& e : functions)
+        {
+            if
+            (
+                e.isDict()
+             && e.dict().lookupOrDefault<word>("type", "")
+             == functionObjects::forcesSed::typeName
+            )
+            {
+                options.bodyForces = true;
+            }
+        }
+
+        schemeTerms(options).check(mesh);
     }
 
     // Boundary values of alpha.a (coupled patches hold neighbour cell

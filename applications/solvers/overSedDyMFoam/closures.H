@@ -24,7 +24,7 @@
             fvScalarMatrix paEqn
             (
                 fvm::ddt(pa)
-              + fvm::div(phia, pa, "div(phi.a,pa)")
+              + fvm::div(phia, pa, schemeTerms::paConvection())
               - fvm::Sp(fvc::div(fvc::absolute(phia, Ua)), pa)
              ==
               - fvm::Sp(relaxRate, pa)

@@ -114,6 +114,38 @@ volScalarField alpha
     mesh
 );
 #include "checkAlpha.H"
+
+// Is there sediment anywhere, now or through a boundary?  Without it the
+// solver is a single-phase PIMPLE solver for the fluid and evaluates none
+// of the particle-phase terms.
+const bool sedimentPresent =
+    gMax(alpha.primitiveField()) > 0
+ || returnReduce
+    (
+        [&]()
+        {
+            forAll(alpha.boundaryField(), patchi)
+            {
+                if (max(alpha.boundaryField()[patchi]) > 0)
+                {
+                    return true;
+                }
+            }
+            return false;
+        }(),
+        orOp<bool>()
+    );
+
+// The sediment stress (Eqs. 13-16) of the sediment momentum equation
+const bool sedimentStress = friction.active() || nua.value() > 0;
+
+// The 6-DoF body of sixDoFRigidBodyMotionSedFoam, if the mesh has one
+sixDoFRigidBodyMotionSedSolver* bodyMotion =
+    const_cast<sixDoFRigidBodyMotionSedSolver*>
+    (
+        mesh.findObject<sixDoFRigidBodyMotionSedSolver>("dynamicMeshDict")
+    );
+
 #include "checkInputs.H"
 
 volScalarField beta
@@ -411,27 +443,6 @@ surfaceScalarField alphaPpDiffusivity
     dimensionedScalar(dimViscosity, Zero)
 );
 
-// Is there sediment anywhere, now or through a boundary?  Without it the
-// solver is a single-phase PIMPLE solver for the fluid and evaluates none
-// of the particle-phase terms.
-const bool sedimentPresent =
-    gMax(alpha.primitiveField()) > 0
- || returnReduce
-    (
-        [&]()
-        {
-            forAll(alpha.boundaryField(), patchi)
-            {
-                if (max(alpha.boundaryField()[patchi]) > 0)
-                {
-                    return true;
-                }
-            }
-            return false;
-        }(),
-        orOp<bool>()
-    );
-
 if (!sedimentPresent)
 {
     Info<< "No sediment in alpha.a (interior and boundaries are 0):"
@@ -478,10 +489,3 @@ const auto sedimentForceFlux = [&]()
 
 // Checks that stop a failing run cleanly (solutionGuard.H)
 solutionGuard guard(mesh, runTime.controlDict());
-
-// The 6-DoF body of sixDoFRigidBodyMotionSedFoam, if the mesh has one
-sixDoFRigidBodyMotionSedSolver* bodyMotion =
-    const_cast<sixDoFRigidBodyMotionSedSolver*>
-    (
-        mesh.findObject<sixDoFRigidBodyMotionSedSolver>("dynamicMeshDict")
-    );

@@ -59,6 +59,8 @@ Description
 #include "fluxReconstructor.H"
 #include "oversetFaceInterpolation.H"
 #include "solutionGuard.H"
+#include "schemeTerms.H"
+#include "forcesSed.H"
 #include "lastGoodState.H"
 #include "sixDoFRigidBodyMotionSedSolver.H"
 

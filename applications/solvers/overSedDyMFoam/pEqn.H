@@ -288,7 +288,8 @@
             alphaPpDiffusivity = fvc::interpolate
             (
                 beta*pffPrime
-               /(K + (beta*rhoa + alpha*rhob)*rDeltaT)
+               /(K + (beta*rhoa + alpha*rhob)*rDeltaT),
+                schemeTerms::alphaPpDiffusivityFace()
             );
         }
     }
