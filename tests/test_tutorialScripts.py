@@ -91,6 +91,18 @@ def test_cylinder_copied_out_of_the_tree(tmp_path):
     assert height[0, 0] == 0 and len(height) > 2
 
 
+@pytest.mark.parametrize("value", ["0", "-2500", "heavy"])
+def test_cylinder_refuses_a_bad_rhoObject(tmp_path, value):
+    """Allrun -rhoObject takes a density > 0, dry or mixture; anything else
+    stops it before a case is made, naming the option and what is valid."""
+    proc = run(f"'{CYLINDER_TUTORIAL}/Allrun' -free -mesh M0 -rhoObject {value} "
+               "-case freed", tmp_path, check=False, timeout=60)
+    assert proc.returncode != 0
+    assert f"-rhoObject {value}: valid values are a density > 0 [kg/m3], dry " \
+        "or mixture" in proc.stdout, proc.stdout[-2000:]
+    assert not (tmp_path / "freed").exists()
+
+
 def test_failed_run_reports_and_still_writes_what_it_computed(tmp_path):
     """A tutorial whose solver stops part-way (here the solution guard of a
     copy of FallingSphereMorphing with maxVelocity 0.02 m/s, which the
