@@ -71,8 +71,8 @@ import pytest
 
 from conftest import run
 from oversed.body import read_state
-from oversed.foam import (dictionary_value, latest_time, read_internal,
-                          read_labelled_columns, read_patch_value)
+from oversed.foam import (latest_time, read_internal, read_labelled_columns,
+                          read_patch_value)
 from smallCases import CYLINDER_TUTORIAL, copy, set_controls, time_dirs
 
 TUTORIAL = CYLINDER_TUTORIAL
@@ -306,8 +306,8 @@ def test_heavy_intruder_rises_slower_by_its_extra_weight(flow, released):
     off), or if the default intruder is not the heavy one."""
     window = (0.1, 0.3)
     heavy, neutral = released["heavy"], released["neutral"]
-    rho = {k: float(dictionary_value(c / "constant" / "dynamicMeshDict",
-                                     "sixDoFRigidBodyMotionCoeffs.rhoObject"))
+    rho = {k: float(run("foamDictionary -entry sixDoFRigidBodyMotionCoeffs."
+                        "rhoObject -value constant/dynamicMeshDict", c).stdout)
            for k, c in released.items()}
     assert rho["heavy"] == 2500.0
     assert abs(rho["neutral"] / equilibrium(neutral)["rho_bulk_dry_at_cylinder"]

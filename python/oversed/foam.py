@@ -133,6 +133,10 @@ def dictionary_value(path, entry):
     sixDoFRigidBodyMotionCoeffs.rhoObject) as OpenFOAM reads it, through
     foamDictionary (includes and macros expanded); None when absent."""
     import subprocess
-    out = subprocess.run(["foamDictionary", "-entry", entry, "-value",
-                          str(path)], capture_output=True, text=True)
+    try:
+        out = subprocess.run(["foamDictionary", "-entry", entry, "-value",
+                              str(path)], capture_output=True, text=True)
+    except FileNotFoundError:
+        raise RuntimeError("foamDictionary not found: source etc/bashrc "
+                           "(the OpenFOAM environment) first") from None
     return out.stdout.strip() if out.returncode == 0 else None
