@@ -19,7 +19,11 @@ the same): the spherical wall confines the sphere more than the
 experiment's tank.  There it is checked against the stock solver (1 %) and
 against u_max with that confinement allowance (12 %); on a domain twice as
 large (13.3 D, M0 mesh with the same cells near the body) it is checked
-against u_max within 6 %."""
+against u_max within 6 %.
+
+Another of ten Cate's fluids, E4 (Allrun -fluid E4), over a fall of 0.11 m
+(Allrun -travel, a larger morphing zone): the plateau against the standard
+drag curve."""
 
 import re
 import shutil
@@ -74,6 +78,19 @@ def viscous(tmp_path_factory):
 def wide(tmp_path_factory):
     return tutorial("FallingSphereMorphing", tmp_path_factory, mesh="M0",
                     options="-domain 13.3")
+
+
+@pytest.fixture(scope="module")
+def fastest(tmp_path_factory):
+    """Fluid E4 on M0, 0-1.2 s, with the morphing zone set for 0.15 m of
+    travel (outerDistance 0.267 m, domain 36.6 D)."""
+    def longer(case):
+        path = case / "system/controlDict"
+        text = path.read_text()
+        assert "endTime         0.7;" in text
+        path.write_text(text.replace("endTime         0.7;", "endTime         1.2;"))
+    return tutorial("FallingSphereMorphing", tmp_path_factory, mesh="M0",
+                    options="-travel 0.15 -fluid E4", edit=longer)
 
 
 def body_from_log(case):
@@ -253,3 +270,32 @@ def test_terminal_velocity_on_a_wider_domain(wide):
     assert "domain 13.3 D" in log
     assert abs(err["w_max_error_percent"]) < 6
     assert err["RMSE_w"] <= 0.0028
+
+
+def test_fastest_fluid_reaches_the_standard_drag_plateau(fastest):
+    """ten Cate's E4 oil (rho 960 kg/m3, mu 0.058 Pa s, Allrun -fluid E4):
+    over a 0.11 m fall (-travel 0.15 widens the morphing zone and the
+    domain, 36.6 D) the sphere reaches its plateau (w changes by < 0.5 %
+    over the last 0.1 s) within 3 % of the unbounded terminal velocity of
+    the standard drag curve (Clift et al. 1978), 0.1256 m/s at Re 31.2;
+    measured 0.1257 m/s (+0.0 %).  Allowance: the wall of a 36.6 D container
+    slows a sphere at Re 30 by about 2.5 % (Di Felice 1996's tube factor
+    ((1 - l)/(1 - 0.33 l))^a, l = 1/36.6, a = (3.3 + 0.085 Re)/(1 + 0.1 Re);
+    a spherical wall confines less) and M0 has 8 cells across the boundary
+    layer's scale D/sqrt(Re).  The plot and error file compare with E4's
+    terminal velocities, never with E1's series."""
+    s = read_state(fastest)
+    t, w = s["t"], -s["w"]
+    u_corr = tencate.terminal_velocity(960.0, 0.058)
+    w_end, w_before = np.interp([1.2, 1.1], t, w)
+    print(f"E4 M0 36.6 D: w(1.1) {w_before:.5f}, w(1.2) {w_end:.5f} m/s, standard drag "
+          f"{u_corr:.5f} ({(w_end / u_corr - 1) * 100:+.2f} %), fall "
+          f"{s['z'][0] - s['z'][-1]:.4f} m")
+    assert u_corr == pytest.approx(0.1256, abs=5e-4)
+    assert abs(w_end - w_before) < 0.005 * w_end
+    assert w_end == pytest.approx(u_corr, rel=0.03)
+    assert s["z"][0] - s["z"][-1] > 0.1
+    errors = (fastest / "fallingSphere.errors").read_text()
+    assert errors.startswith("fluid E4") and "RMSE" not in errors, errors
+    log = (fastest / "log.Allrun").read_text()
+    assert "setFluid: E4" in log and "domain 36.58 D" in log, log[-3000:]

@@ -12,7 +12,8 @@ is a path from the directory the user called them in:
 Each check also asserts that nothing was created inside the tutorial.
 The cap of the frictional viscosity (Allrun -nuMax) and the static friction
 mu_s (-mus) reach the cases.
-Last, the channel length option of the cylinder's setMesh (-length, for the
+The morphing sphere stops with a clear message before its cells fold
+(Allrun -travel).  Last, the channel length option of the cylinder's setMesh (-length, for the
 comparison with a DEM domain of the same length) builds the channel it
 states.
 """
@@ -122,6 +123,42 @@ def test_failed_run_reports_and_still_writes_what_it_computed(tmp_path):
     table = np.loadtxt(copy / "fallingSphere.csv", delimiter=",", skiprows=1)
     assert 0.02 < table[-1, 0] < 0.7 and abs(table[-1, 2]) > 0.015, table[-1]
     assert (copy / "fallingSphere.png").is_file()
+
+
+def test_morphing_stops_before_its_cells_fold(tmp_path):
+    """FallingSphereMorphing -travel 0.004: setMorphingZone sets
+    outerDistance = innerDistance + pi T/(2 f) = 0.005 + pi 0.004/1.8 =
+    0.0119813 m, so that the cosine blend folds its cells at a travel
+    L = 2 (outerDistance - innerDistance)/pi = T/f = 4.444 mm; the solver
+    prints that limit at start-up and stops, when the sphere has fallen
+    f L = 4 mm (at about 0.2 s), with "Mesh folding at displacement X,
+    limit L", not with the velocity guard of a collapsed time step: its
+    last time step is still that of the steady fall (within a factor 2 of
+    the median), and the table of the steps computed is written."""
+    case = tmp_path / "sphere"
+    shutil.copytree(SPHERE_TUTORIAL, case)
+    proc = run("./Allrun -mesh M0 -travel 0.004", case, log="log.allrun",
+               check=False, timeout=600)
+    out = proc.stdout
+    assert proc.returncode != 0, out[-3000:]
+    assert "setMorphingZone: travel 0.004 m -> outerDistance 0.0119813 m" in out, out[-3000:]
+    log = (case / "log.overSedDyMFoam").read_text()
+    limit = 2 * (0.0119813 - 0.005) / np.pi
+    start = re.search(r"the cells fold at a travel of (\S+) m .* the run stops "
+                      r"at (\S+) m \(maxTravelFraction 0.9\)", log)
+    assert start, log[:5000]
+    assert float(start.group(1)) == pytest.approx(limit, rel=1e-4)
+    assert float(start.group(2)) == pytest.approx(0.9 * limit, rel=1e-4)
+    stop = re.search(r"Mesh folding at displacement (\S+) m, limit (\S+) m", log)
+    assert stop, log[-3000:]
+    assert float(stop.group(2)) == pytest.approx(limit, rel=1e-4)
+    assert 0.9 * limit < float(stop.group(1)) < 0.9 * limit + 1e-4
+    assert "maxVelocity" not in log
+    dt = np.array([float(x) for x in re.findall(r"^deltaT = (\S+)", log, re.M)])
+    assert dt[-1] > 0.5 * np.median(dt), (dt[-1], np.median(dt))
+    table = np.loadtxt(case / "fallingSphere.csv", delimiter=",", skiprows=1)
+    assert 0.15 < table[-1, 0] < 0.4, table[-1]
+    assert table[0, 1] - table[-1, 1] == pytest.approx(0.9 * limit, abs=2e-4)
 
 
 def test_cylinder_channel_of_another_length(tmp_path):

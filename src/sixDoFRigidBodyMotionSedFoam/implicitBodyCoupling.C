@@ -151,7 +151,7 @@ void Foam::implicitBodyCoupling::checkEffectiveMass
 
 Foam::implicitBodyCoupling::implicitBodyCoupling
 (
-    const string& bodyName,
+    const word& bodyName,
     const dictionary& coeffs,
     const sixDoFRigidBodyMotion& motion,
     const scalar addedMassCoefficient,

@@ -132,7 +132,7 @@ private:
     // Private Data
 
         //- Name of the body (its patches), for messages
-        string bodyName_;
+        word bodyName_;
 
         //- Coupling active (dictionary given or added mass)
         bool active_;
@@ -202,7 +202,7 @@ public:
         //- From the body coefficients, the body and its restart state
         implicitBodyCoupling
         (
-            const string& bodyName,
+            const word& bodyName,
             const dictionary& coeffs,
             const sixDoFRigidBodyMotion& motion,
             const scalar addedMassCoefficient,

@@ -15,7 +15,6 @@ License
 #include "sixDoFRigidBodyMotionSedSolver.H"
 #include "addToRunTimeSelectionTable.H"
 #include "polyMesh.H"
-#include "pointPatchDist.H"
 #include "pointConstraints.H"
 #include "pointFields.H"
 #include "uniformDimensionedFields.H"
@@ -23,7 +22,6 @@ License
 #include "pointIOField.H"
 #include "forcesSed.H"
 #include "sedimentChecks.H"
-#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -86,12 +84,15 @@ Foam::IOobject motionStateIO
 }
 
 
-// The body's name in messages: its patches
-Foam::string bodyName(const Foam::wordRes& patches)
+// The body's name in messages: its patches, joined by '+'
+Foam::word bodyName(const Foam::wordRes& patches)
 {
-    Foam::OStringStream os;
-    os  << Foam::flatOutput(patches);
-    return os.str();
+    std::string name;
+    for (const Foam::wordRe& patch : patches)
+    {
+        name += (name.empty() ? "" : "+") + patch;
+    }
+    return Foam::word(name, false);
 }
 
 
@@ -485,16 +486,6 @@ void Foam::sixDoFRigidBodyMotionSedSolver::checkCoefficients() const
 {
     const dictionary& coeffs = coeffDict();
 
-    if (!(innerDistance_ >= 0 && outerDistance_ > innerDistance_))
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "Inconsistent 'innerDistance' " << innerDistance_
-            << " and 'outerDistance' " << outerDistance_ << " in "
-            << coeffs.name() << nl
-            << "    valid: 0 <= innerDistance < outerDistance" << nl
-            << exit(FatalIOError);
-    }
-
     // Body density implied by the mass, against the enclosed volume: a
     // buoyancy-reduced mass shows up as a body lighter than the fluid
     const rigidBodyGeometry body
@@ -525,42 +516,6 @@ void Foam::sixDoFRigidBodyMotionSedSolver::checkCoefficients() const
             << nl << "    valid: all three principal moments > 0" << nl
             << exit(FatalIOError);
     }
-}
-
-
-void Foam::sixDoFRigidBodyMotionSedSolver::calcScale()
-{
-    const pointMesh& pMesh = pointMesh::New(mesh());
-
-    const pointPatchDist pDist
-    (
-        pMesh,
-        mesh().boundaryMesh().patchSet(patches_),
-        points0()
-    );
-
-    // Linear from 1 at innerDistance to 0 at outerDistance, then smoothed
-    // to a cosine so that the deformation starts and ends gently
-    scalarField& s = scale_.primitiveFieldRef();
-    forAll(s, pointi)
-    {
-        const scalar linear =
-            min
-            (
-                max
-                (
-                    (outerDistance_ - pDist[pointi])
-                   /(outerDistance_ - innerDistance_),
-                    scalar(0)
-                ),
-                scalar(1)
-            );
-
-        s[pointi] =
-            0.5 - 0.5*Foam::cos(linear*constant::mathematical::pi);
-    }
-
-    pointConstraints::New(pMesh).constrain(scale_);
 }
 
 
@@ -687,24 +642,9 @@ Foam::sixDoFRigidBodyMotionSedSolver::sixDoFRigidBodyMotionSedSolver
     bodyDict_(bodyCoefficients(mesh, coeffDict())),
     motion_(bodyDict_, initialState(mesh, bodyDict_), mesh.time()),
     patches_(coeffDict().get<wordRes>("patches")),
-    innerDistance_(sediment::readNonNegative(coeffDict(), "innerDistance")),
-    outerDistance_(sediment::readPositive(coeffDict(), "outerDistance")),
+    zone_(bodyName(patches_), mesh, coeffDict(), patches_, points0()),
     test_(coeffDict().lookupOrDefault("test", false)),
     forcesDict_(coeffDict().subOrEmptyDict("forces")),
-    scale_
-    (
-        IOobject
-        (
-            "motionScale",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        pointMesh::New(mesh),
-        dimensionedScalar(dimless, Zero)
-    ),
     curTimeIndex_(-1),
     CofGvelocity_(coeffDict().lookupOrDefault<word>("CofGvelocity", "none")),
     lastForce_(Zero),
@@ -730,7 +670,6 @@ Foam::sixDoFRigidBodyMotionSedSolver::sixDoFRigidBodyMotionSedSolver
     )
 {
     checkCoefficients();
-    calcScale();
 
     Info<< "Motion solver " << typeName
         << " (fluid and granular forces of forcesSed on "
@@ -872,6 +811,12 @@ void Foam::sixDoFRigidBodyMotionSedSolver::solve()
         runTime.deltaT0Value()
     );
 
+    // Stop before the blended cells fold (morphingZone.H)
+    zone_.checkTravel
+    (
+        motion_.centreOfMass() - motion_.initialCentreOfMass()
+    );
+
     lastForce_ = F;
     lastMoment_ = M;
     lastTimeValue_ = runTime.value();
@@ -889,7 +834,7 @@ void Foam::sixDoFRigidBodyMotionSedSolver::solve()
 
     // Points follow the body with the SLERP weights
     pointDisplacement_.primitiveFieldRef() =
-        motion_.transform(points0(), scale_) - points0();
+        motion_.transform(points0(), zone_.scale()) - points0();
 
     pointConstraints::New
     (

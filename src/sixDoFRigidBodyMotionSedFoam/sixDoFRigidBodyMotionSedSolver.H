@@ -72,7 +72,10 @@ Description
 
     The mesh points follow the body with SLERP weights that are 1 within
     innerDistance of the body patches and fall to 0 at outerDistance
-    (cosine profile).  The body state of every time step (centre of mass,
+    (cosine profile, morphingZone.H); the cells of that blend fold when the
+    body has travelled 2 (outerDistance - innerDistance)/pi, a limit printed
+    at start-up, and the run stops with "Mesh folding at displacement X,
+    limit Y" at maxTravelFraction of it.  The body state of every time step (centre of mass,
     velocity, angular velocity and the force applied) is written to
     postProcessing/sixDoFRigidBodyMotion/\<startTime\>/state.dat.
 
@@ -123,6 +126,7 @@ Usage
         patches        | Body patches, must exist                 | yes      |
         innerDistance  | Rigid-motion distance from the body, >= 0 | yes     |
         outerDistance  | Distance where the motion vanishes, > innerDistance | yes |
+        maxTravelFraction | Fraction of the folding travel 2 (outerDistance - innerDistance)/pi at which the run stops, (0, 1] (morphingZone.H) | no | 0.9
         mass           | Body mass [kg] in the convention massConvention; the real mass > 0 and at least 1 % of the medium's mass in V | or rhoObject |
         massConvention | How 'mass' is read: real (the real mass) or buoyancyReduced (sedFoam's (rho_body - rho_f) V); not with rhoObject | no | buoyancyReduced with 'rho rhoInf', else real
         rhoObject      | Body density [kg/m3], > 0 and at least 1 % of the medium's (alpha rho_s + (1 - alpha) rho_f on the body): mass = rhoObject V of the patch-enclosed volume | or mass |
@@ -172,6 +176,7 @@ SourceFiles
 #include "displacementMotionSolver.H"
 #include "sixDoFRigidBodyMotion.H"
 #include "implicitBodyCoupling.H"
+#include "morphingZone.H"
 #include "rigidBodyGeometry.H"
 #include "writeFile.H"
 #include "Enum.H"
@@ -217,20 +222,14 @@ private:
         //- Body patches
         wordRes patches_;
 
-        //- Distance within which the mesh moves rigidly with the body
-        const scalar innerDistance_;
-
-        //- Distance beyond which the mesh does not move
-        const scalar outerDistance_;
+        //- The mesh zone that follows the body, and its travel limit
+        morphingZone zone_;
 
         //- Gravity only (no surface forces), for testing
         bool test_;
 
         //- Options passed on to forcesSed
         dictionary forcesDict_;
-
-        //- Point weights: 1 up to innerDistance, 0 beyond outerDistance
-        pointScalarField scale_;
 
         //- Time index of the last call, to detect a new time step
         label curTimeIndex_;
@@ -307,9 +306,6 @@ private:
 
         //- Stop with a FatalIOError on inconsistent coefficients
         void checkCoefficients() const;
-
-        //- Weights of the SLERP interpolation from the patch distance
-        void calcScale();
 
         //- Gravity: registered g, else the coefficient g, else zero
         vector gravity() const;
