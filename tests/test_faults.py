@@ -220,6 +220,9 @@ def pushed_sphere(template, dest, speed):
 
 def test_mesh_motion_inverting_cells(templates, tmp_path):
     case = pushed_sphere(templates["sphere"], tmp_path / "case", 5)
+    # the travel limit at the fold itself, so that the cells do invert
+    edit(case / "constant" / "dynamicMeshDict", "    outerDistance   0.049;",
+         "    outerDistance   0.049; maxTravelFraction 1;")
     good = check_stopped(
         case, *run_to_fault(case),
         r"Mesh motion made a cell volume non-positive in cell \d+ at "

@@ -572,3 +572,30 @@ def test_listed_terms_are_those_the_solver_uses(scheme_templates, tmp_path,
     section = section[:section.index("\n### ", 1)]
     undocumented = [n for _, n in listed if f"`{n}`" not in section]
     assert not undocumented, undocumented
+
+
+# OpenFOAM's own 6-DoF solver next to this one ------------------------------
+
+def test_stock_sixDoF_stays_selectable(sphere, reference, tmp_path):
+    """Loading sixDoFRigidBodyMotionSedFoam takes over the name
+    'sixDoFRigidBodyMotion', and keeps OpenFOAM's solver selectable as
+    'stockSixDoFRigidBodyMotion'.  With the same body and 'test yes' (the
+    weight m g only, no surface forces) both move it alike: the stock one
+    (no 'Motion solver sixDoFRigidBodyMotionSed' in its log) ends the three
+    steps at the same velocity, to round-off, as this library's."""
+    body = (f"mass {reference['mass']!r}; test yes;")
+    ours = with_mass(sphere, reference, tmp_path / "ours", body)
+    stock = with_mass(sphere, reference, tmp_path / "stock", body)
+    edit(stock / DYNAMIC, "motionSolver        sixDoFRigidBodyMotion;",
+         "motionSolver        stockSixDoFRigidBodyMotion;")
+    velocities = {}
+    for name, case in (("ours", ours), ("stock", stock)):
+        out = run("overSedDyMFoam", case, log="log.overSedDyMFoam",
+                  timeout=120).stdout
+        assert ("Motion solver sixDoFRigidBodyMotionSed" in out) == (name == "ours")
+        lines = re.findall(r"Linear velocity: \(([^)]*)\)", out)
+        assert len(lines) >= 3, out[-3000:]
+        velocities[name] = np.array(lines[-1].split(), dtype=float)
+    print(velocities)
+    assert velocities["ours"][2] < 0
+    assert np.allclose(velocities["stock"], velocities["ours"], rtol=1e-12, atol=0)

@@ -132,9 +132,10 @@ def test_morphing_stops_before_its_cells_fold(tmp_path):
     L = 2 (outerDistance - innerDistance)/pi = T/f = 4.444 mm; the solver
     prints that limit at start-up and stops, when the sphere has fallen
     f L = 4 mm (at about 0.2 s), with "Mesh folding at displacement X,
-    limit L", not with the velocity guard of a collapsed time step: its
-    last time step is still that of the steady fall (within a factor 2 of
-    the median), and the table of the steps computed is written."""
+    limit L" from the solution guard, which writes the last good time, not
+    with the velocity guard of a collapsed time step: its last time step is
+    still that of the steady fall (within a factor 2 of the median), and the
+    table of the steps computed is written."""
     case = tmp_path / "sphere"
     shutil.copytree(SPHERE_TUTORIAL, case)
     proc = run("./Allrun -mesh M0 -travel 0.004", case, log="log.allrun",
@@ -154,6 +155,9 @@ def test_morphing_stops_before_its_cells_fold(tmp_path):
     assert float(stop.group(2)) == pytest.approx(limit, rel=1e-4)
     assert 0.9 * limit < float(stop.group(1)) < 0.9 * limit + 1e-4
     assert "maxVelocity" not in log
+    good = re.search(r"the last good time (\S+) is written", log)
+    assert good, log[-3000:]
+    assert (case / good.group(1) / "uniform" / "lastGood").is_file()
     dt = np.array([float(x) for x in re.findall(r"^deltaT = (\S+)", log, re.M)])
     assert dt[-1] > 0.5 * np.median(dt), (dt[-1], np.median(dt))
     table = np.loadtxt(case / "fallingSphere.csv", delimiter=",", skiprows=1)

@@ -17,6 +17,7 @@ License
 #include "pointConstraints.H"
 #include "sedimentChecks.H"
 #include "mathematicalConstants.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -159,24 +160,25 @@ Foam::scalar Foam::morphingZone::travelLimit() const
 }
 
 
-void Foam::morphingZone::checkTravel(const vector& displacement) const
+Foam::string Foam::morphingZone::travelFault(const vector& displacement) const
 {
     const scalar travel = mag(displacement);
 
-    if (travel > maxTravelFraction_*travelLimit())
+    if (!(travel > maxTravelFraction_*travelLimit()))
     {
-        FatalErrorInFunction
-            << "Mesh folding at displacement " << travel << " m, limit "
-            << travelLimit() << " m: body " << bodyName_
-            << " has travelled " << displacement << " from its initial "
-            << "position, maxTravelFraction " << maxTravelFraction_
-            << " of the travel 2 (outerDistance - innerDistance)/pi at which"
-            << " the cells ahead of it fold (innerDistance "
-            << innerDistance_ << ", outerDistance " << outerDistance_ << ")."
-            << nl << "    Enlarge outerDistance (and the domain with it) for "
-            << "a longer travel, or use an overset mesh" << nl
-            << exit(FatalError);
+        return string();
     }
+
+    OStringStream os;
+    os  << "Mesh folding at displacement " << travel << " m, limit "
+        << travelLimit() << " m: body " << bodyName_ << " has travelled "
+        << displacement << " from its initial position, more than"
+        << " maxTravelFraction " << maxTravelFraction_ << " of the travel"
+        << " 2 (outerDistance - innerDistance)/pi at which the cells ahead of"
+        << " it fold (innerDistance " << innerDistance_ << ", outerDistance "
+        << outerDistance_ << "); enlarge outerDistance (and the domain with"
+        << " it) for a longer travel, or use an overset mesh";
+    return os.str();
 }
 
 

@@ -35,9 +35,10 @@ Description
 
     The limit is printed at start-up.  When the body has travelled
     maxTravelFraction L (the cells ahead then keep 1 - maxTravelFraction of
-    their volume) the run stops with a FatalError that gives the
-    displacement and the limit, rather than later, when the time step has
-    collapsed on the crushed cells.  A zone without blended points (an
+    their volume) overSedDyMFoam's solution guard stops the run, writing the
+    last good time, with "Mesh folding at displacement X m, limit Y m",
+    rather than later, when the time step has collapsed on the crushed
+    cells (travelFault; other applications are not stopped).  A zone without blended points (an
     overset component moving rigidly as a whole: innerDistance beyond the
     mesh) has no limit.
 
@@ -149,9 +150,11 @@ public:
         //- GREAT without blended points
         scalar travelLimit() const;
 
-        //- FatalError when the body, displaced by displacement from its
-        //- initial position, has travelled maxTravelFraction of the limit
-        void checkTravel(const vector& displacement) const;
+        //- Why the run must stop ("Mesh folding at displacement X m, limit
+        //- Y m: ...") when the body, displaced by displacement from its
+        //- initial position, has travelled more than maxTravelFraction of
+        //- the limit; empty otherwise
+        string travelFault(const vector& displacement) const;
 };
 
 

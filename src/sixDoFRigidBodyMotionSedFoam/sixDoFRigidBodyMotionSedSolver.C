@@ -36,8 +36,28 @@ namespace Foam
         dictionary
     );
 
-    // Overwrites the entry of OpenFOAM's sixDoFRigidBodyMotionSolver (its
-    // library is loaded first, as a dependency of this one)
+    // OpenFOAM's sixDoFRigidBodyMotionSolver stays selectable as
+    // stockSixDoFRigidBodyMotion: its entry (its library is loaded first, as
+    // a dependency of this one) is copied before the next one overwrites it
+    namespace
+    {
+    struct keepStockSixDoFRigidBodyMotion
+    {
+        keepStockSixDoFRigidBodyMotion()
+        {
+            motionSolver::constructdictionaryConstructorTables();
+            auto& table = *motionSolver::dictionaryConstructorTablePtr_;
+            const auto stock = table.cfind("sixDoFRigidBodyMotion");
+            if (stock.found())
+            {
+                table.insert("stockSixDoFRigidBodyMotion", stock.val());
+            }
+        }
+    };
+    const keepStockSixDoFRigidBodyMotion keepStockSolver;
+    }
+
+    // Overwrites the entry of OpenFOAM's sixDoFRigidBodyMotionSolver
     addRemovableNamedToRunTimeSelectionTable
     (
         motionSolver,
@@ -811,12 +831,6 @@ void Foam::sixDoFRigidBodyMotionSedSolver::solve()
         runTime.deltaT0Value()
     );
 
-    // Stop before the blended cells fold (morphingZone.H)
-    zone_.checkTravel
-    (
-        motion_.centreOfMass() - motion_.initialCentreOfMass()
-    );
-
     lastForce_ = F;
     lastMoment_ = M;
     lastTimeValue_ = runTime.value();
@@ -840,6 +854,15 @@ void Foam::sixDoFRigidBodyMotionSedSolver::solve()
     (
         pointDisplacement_.mesh()
     ).constrainDisplacement(pointDisplacement_);
+}
+
+
+Foam::string Foam::sixDoFRigidBodyMotionSedSolver::travelFault() const
+{
+    return zone_.travelFault
+    (
+        motion_.centreOfMass() - motion_.initialCentreOfMass()
+    );
 }
 
 

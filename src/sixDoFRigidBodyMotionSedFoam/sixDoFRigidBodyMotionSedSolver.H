@@ -68,14 +68,21 @@ Description
     \endverbatim
     runs unchanged with the granular forces.  The type is also available
     under its own name, sixDoFRigidBodyMotionSed; the coefficients are read
-    from sixDoFRigidBodyMotionCoeffs in both cases.
+    from sixDoFRigidBodyMotionCoeffs in both cases.  OpenFOAM's own solver
+    stays selectable next to it as
+    \verbatim
+        motionSolver     stockSixDoFRigidBodyMotion;
+    \endverbatim
+    (the stock forces function object, with its own coefficients).
+    overSedDyMFoam finds the bodies of this type among the objects of the
+    mesh by their type (objectRegistry::lookupClass).
 
     The mesh points follow the body with SLERP weights that are 1 within
     innerDistance of the body patches and fall to 0 at outerDistance
     (cosine profile, morphingZone.H); the cells of that blend fold when the
     body has travelled 2 (outerDistance - innerDistance)/pi, a limit printed
-    at start-up, and the run stops with "Mesh folding at displacement X,
-    limit Y" at maxTravelFraction of it.  The body state of every time step (centre of mass,
+    at start-up, and overSedDyMFoam stops with "Mesh folding at
+    displacement X, limit Y" at maxTravelFraction of it (travelFault).  The body state of every time step (centre of mass,
     velocity, angular velocity and the force applied) is written to
     postProcessing/sixDoFRigidBodyMotion/\<startTime\>/state.dat.
 
@@ -364,6 +371,10 @@ public:
 
         //- Advance the body under the current forces, move the points
         virtual void solve();
+
+        //- Why the run must stop before the cells of the morphing zone
+        //- fold (morphingZone::travelFault); empty while the travel is fine
+        string travelFault() const;
 
         //- After a failed time step: write the state of its start
         void restoreStepStart()

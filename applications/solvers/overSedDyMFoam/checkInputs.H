@@ -68,7 +68,7 @@ Description
         options.ddtCorr = pimple.dict().lookupOrDefault("ddtCorr", true);
 
         // The body's forcesSed, or one of the function objects
-        options.bodyForces = (bodyMotion != nullptr);
+        options.bodyForces = !bodyMotions.empty();
         const dictionary& functions = controlDict.subOrEmptyDict("functions");
         for (const entry& e : functions)
         {

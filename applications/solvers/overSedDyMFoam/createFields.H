@@ -139,12 +139,21 @@ const bool sedimentPresent =
 // The sediment stress (Eqs. 13-16) of the sediment momentum equation
 const bool sedimentStress = friction.active() || nua.value() > 0;
 
-// The 6-DoF body of sixDoFRigidBodyMotionSedFoam, if the mesh has one
-sixDoFRigidBodyMotionSedSolver* bodyMotion =
-    const_cast<sixDoFRigidBodyMotionSedSolver*>
+// The 6-DoF bodies of sixDoFRigidBodyMotionSedFoam: the motion solvers of
+// that type registered on the mesh (none on a static mesh), in name order
+UPtrList<sixDoFRigidBodyMotionSedSolver> bodyMotions;
+{
+    HashTable<sixDoFRigidBodyMotionSedSolver*> found
     (
-        mesh.findObject<sixDoFRigidBodyMotionSedSolver>("dynamicMeshDict")
+        mesh.lookupClass<sixDoFRigidBodyMotionSedSolver>()
     );
+    bodyMotions.setSize(found.size());
+    label bodyi = 0;
+    for (const word& name : found.sortedToc())
+    {
+        bodyMotions.set(bodyi++, found[name]);
+    }
+}
 
 #include "checkInputs.H"
 

@@ -5,14 +5,15 @@
 
 mesh.update();
 
-// Inverted cells or a body outside the domain stop the run
+// Inverted cells, a diverged body, a body outside the domain or beyond the
+// travel limit of its morphing zone stop the run
 if (mesh.moving())
 {
     guard.checkMesh();
 }
-if (bodyMotion)
+forAll(bodyMotions, bodyi)
 {
-    const sixDoFRigidBodyMotion& body = bodyMotion->motion();
+    const sixDoFRigidBodyMotion& body = bodyMotions[bodyi].motion();
     guard.checkBody
     (
         body.centreOfMass(),
@@ -20,6 +21,7 @@ if (bodyMotion)
         body.state().a(),
         runTime.deltaTValue()
     );
+    guard.checkBodyFault(bodyMotions[bodyi].travelFault());
 }
 #include "stopOnFault.H"
 

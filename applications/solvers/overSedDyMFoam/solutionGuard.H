@@ -342,6 +342,18 @@ public:
             return !faulted();
         }
 
+        //- A fault that a body reports (e.g. the travel limit of its
+        //- morphing zone); empty: none
+        bool checkBodyFault(const string& bodyFault)
+        {
+            if (!bodyFault.empty() && fault_.empty())
+            {
+                fault_ = bodyFault;
+            }
+            syncFault();
+            return !faulted();
+        }
+
         //- Note the result of a linear solve: did it stop at maxIter
         //- (default 1000) of its solver dictionary?
         template<class Type>

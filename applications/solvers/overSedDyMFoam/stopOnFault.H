@@ -20,9 +20,9 @@ if (guard.faulted())
     {
         mesh.movePoints(mesh.oldPoints());
     }
-    if (bodyMotion)
+    forAll(bodyMotions, bodyi)
     {
-        bodyMotion->restoreStepStart();
+        bodyMotions[bodyi].restoreStepStart();
     }
 
     runTime.setTime(runTime.value() - runTime.deltaTValue(), runTime.timeIndex() - 1);
