@@ -1,4 +1,4 @@
-"""Signal safety: SIGTERM or SIGINT during a run (solutionGuard.H,
+"""Signal safety: SIGTERM, SIGINT or SIGHUP during a run (solutionGuard.H,
 writeOnSignal, default on) must make the solver write the current time at
 the end of the step and stop; a restart from it (startFrom latestTime) must
 end with the result of an uninterrupted run.
@@ -11,6 +11,7 @@ sent once the run has done 200 steps.
 - SIGTERM with the template's writePrecision 12: the restart reads fields
   rounded to 12 digits, so the result differs from the uninterrupted run by
   ~1e-12 relative (asserted below 1e-8);
+- SIGHUP (a closed terminal) as SIGTERM;
 - SIGINT with writePrecision 17: every double is written exactly, and the
   restart is bit-identical to the uninterrupted run.  This needs everything
   the next step depends on to be on disk: alpha.a, U.a, U.b, p_rbgh, phi.a,
@@ -72,8 +73,9 @@ def steps_done(log):
 
 
 @pytest.fixture(scope="module", params=[(signal.SIGTERM, 12),
-                                        (signal.SIGINT, 17)],
-                ids=["SIGTERM", "SIGINT"])
+                                        (signal.SIGINT, 17),
+                                        (signal.SIGHUP, 12)],
+                ids=["SIGTERM", "SIGINT", "SIGHUP"])
 def interrupted(request, column, tmp_path_factory):
     """A run stopped by the signal after STEPS_BEFORE_SIGNAL steps."""
     sig, precision = request.param
@@ -172,3 +174,4 @@ def test_restart_at_a_fixed_time_is_exact(column, reference, tmp_path, stop):
         expected = read_internal(reference / "1" / name, NCELLS)
         assert np.array_equal(result, expected), (
             name, np.max(np.abs(result - expected)))
+

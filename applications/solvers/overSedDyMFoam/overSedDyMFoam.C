@@ -152,7 +152,7 @@ int main(int argc, char *argv[])
 
         runTime.printExecutionTime(Info);
 
-        // SIGTERM or SIGINT: write the current time and stop
+        // SIGTERM, SIGINT or SIGHUP: write the current time and stop
         if (const int sig = solutionGuard::signalReceived())
         {
             runTime.writeNow();

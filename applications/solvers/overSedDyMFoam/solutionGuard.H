@@ -36,9 +36,11 @@ Description
     or a value out of its range, is a FatalIOError naming the file, the
     keyword and what is valid.
 
-    It also catches SIGTERM and SIGINT (writeOnSignal): the solver writes
-    the current time at the end of the step and stops, so that a killed run
-    can be restarted from where it was.
+    It also catches SIGTERM, SIGINT and SIGHUP (writeOnSignal): the solver
+    writes the current time at the end of the step and stops, so that a
+    killed run (or one whose terminal was closed) can be restarted from
+    where it was.  A signal to mpirun does not reach the ranks this way
+    (README, Troubleshooting: stop a parallel run with stopAt writeNow).
 
 Usage
     In system/controlDict:
@@ -57,7 +59,7 @@ Usage
         maxVelocity          | Velocity treated as divergence [m/s], > 0 | no | 1e3
         maxNonConvergedSteps | Consecutive steps with solves at maxIter, an integer >= 0 | no | 20
         writeLastGood        | Keep the state of each step start and write it on a failure (a copy of every written field per step) | no | yes
-        writeOnSignal        | Write and stop on SIGTERM/SIGINT    | no      | yes
+        writeOnSignal        | Write and stop on SIGTERM/SIGINT/SIGHUP | no   | yes
     \endtable
 
 SourceFiles
@@ -214,6 +216,7 @@ public:
             {
                 std::signal(SIGTERM, recordSignal);
                 std::signal(SIGINT, recordSignal);
+                std::signal(SIGHUP, recordSignal);
             }
         }
 
