@@ -66,6 +66,29 @@ RHEOLOGY = "constant/granularRheologyProperties"
 DYNAMIC = "constant/dynamicMeshDict"
 CONTROL = "system/controlDict"
 
+# Every optional key of the 6-DoF coefficients (sixDoFRigidBodyMotionSedSolver.H
+# and OpenFOAM's rigid body) misspelt in the way users do (a letter dropped,
+# a wrong case): written with a valid value, it must be refused by name with
+# the key meant, not silently ignored
+MISSPELT_BODY_KEYS = [
+    ("accelerationRelaxtion", "0.5", "accelerationRelaxation"),
+    ("accelerationdamping", "0.5", "accelerationDamping"),
+    ("maxTravelFracton", "0.5", "maxTravelFraction"),
+    ("addedMassCoeficient", "0.5", "addedMassCoefficient"),
+    ("massconvention", "real", "massConvention"),
+    ("writestate", "no", "writeState"),
+    ("reprt", "on", "report"),
+    ("CofGVelocity", "none", "CofGvelocity"),
+    ("implicitCoupled", "{}", "implicitCoupling"),
+    ("restraint", "{}", "restraints"),
+]
+
+
+def misspelt_body_key(wrong, value):
+    text = f"{wrong} {value}" + ("" if value.endswith("}") else ";")
+    return replace(DYNAMIC, "rhoObject       1120;", f"rhoObject 1120; {text}")
+
+
 # (id, template, edit, strings the message must contain: the file, the
 #  keyword, what is valid)
 MISTAKES = [
@@ -179,8 +202,8 @@ MISTAKES = [
     ("misspelt solutionChecks keyword", "column",
      replace(CONTROL, "functions", "solutionChecks { maxVelocty 10; }\n"
              "functions"),
-     ["controlDict", "solutionChecks", "'maxVelocty'", "maxVelocity",
-      "maxNonConvergedSteps", "writeLastGood"]),
+     ["controlDict", "solutionChecks", "'maxVelocty'",
+      "did you mean 'maxVelocity'", "maxNonConvergedSteps", "writeLastGood"]),
     ("fractional maxNonConvergedSteps", "column",
      replace(CONTROL, "functions", "solutionChecks { maxNonConvergedSteps 2.5; }"
              "\nfunctions"),
@@ -275,8 +298,8 @@ MISTAKES = [
     ("unknown coupling keyword", "sphere",
      replace(DYNAMIC, "rhoObject       1120;",
              "rhoObject 1120; implicitCoupling { stifness 150; }"),
-     ["dynamicMeshDict", "implicitCoupling", "'stifness'", "stiffness",
-      "damping", "tolerance"]),
+     ["dynamicMeshDict", "implicitCoupling", "'stifness'",
+      "did you mean 'stiffness'", "damping", "tolerance"]),
     ("zero coupling relaxationTime", "sphere",
      replace(DYNAMIC, "rhoObject       1120;",
              "rhoObject 1120; implicitCoupling { relaxationTime 0; }"),
@@ -296,6 +319,11 @@ MISTAKES = [
      remove("0/pointDisplacement"),
      ["0/pointDisplacement", "dynamicMeshDict", "motionSolver",
       "sixDoFRigidBodyMotion", "pointVectorField", "every patch"]),
+] + [
+    (f"misspelt body key {wrong}", "sphere", misspelt_body_key(wrong, value),
+     ["dynamicMeshDict", "sixDoFRigidBodyMotionCoeffs", f"Unknown keyword '{wrong}'",
+      f"did you mean '{meant}'", "innerDistance"])
+    for wrong, value, meant in MISSPELT_BODY_KEYS
 ]
 
 

@@ -225,6 +225,78 @@ Foam::scalar inOpenRange
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
+Foam::word Foam::sediment::nearestKey
+(
+    const word& key,
+    const wordList& validKeys
+)
+{
+    // Levenshtein distance of the lower-case names
+    const auto lower = [](const word& w)
+    {
+        std::string out(w);
+        for (char& c : out)
+        {
+            c = std::tolower(static_cast<unsigned char>(c));
+        }
+        return out;
+    };
+    const std::string a(lower(key));
+
+    word nearest;
+    label best = labelMax;
+    for (const word& valid : validKeys)
+    {
+        const std::string b(lower(valid));
+        labelList previous(b.size() + 1), current(b.size() + 1);
+        forAll(previous, j)
+        {
+            previous[j] = j;
+        }
+        for (size_t i = 1; i <= a.size(); ++i)
+        {
+            current[0] = i;
+            for (size_t j = 1; j <= b.size(); ++j)
+            {
+                current[j] = min
+                (
+                    min(previous[j] + 1, current[j - 1] + 1),
+                    previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)
+                );
+            }
+            previous = current;
+        }
+        if (previous[b.size()] < best)
+        {
+            best = previous[b.size()];
+            nearest = valid;
+        }
+    }
+    return nearest;
+}
+
+
+void Foam::sediment::checkKnownKeys
+(
+    const dictionary& dict,
+    const wordList& validKeys
+)
+{
+    for (const entry& e : dict)
+    {
+        if (!validKeys.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown keyword '" << e.keyword() << "' in "
+                << dict.name() << " (did you mean '"
+                << nearestKey(e.keyword(), validKeys) << "'?)" << nl
+                << "    valid keywords: " << flatOutput(validKeys) << nl
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
 void Foam::sediment::requireEntry
 (
     const dictionary& dict,

@@ -18,6 +18,10 @@ Description
     keyword shows up there); a value that is not a number is reported with
     the valid range as well.
 
+    checkKnownKeys rejects a keyword that a dictionary does not know, with
+    the valid keywords and the nearest one ("did you mean hExp?"), so that a
+    misspelt optional keyword is not silently ignored.
+
     The readers that take a dimensionSet also accept sedFoam's dimensioned
     forms, as dimensionedScalar reads them:
     \verbatim
@@ -57,6 +61,14 @@ void requireEntry
     const word& key,
     const string& valid
 );
+
+//- The valid key nearest to key (edit distance, ignoring case)
+word nearestKey(const word& key, const wordList& validKeys);
+
+//- FatalIOError for the first key of dict that is not one of validKeys,
+//- naming the file, the key, the valid keys and the nearest one ("did you
+//- mean ...?")
+void checkKnownKeys(const dictionary& dict, const wordList& validKeys);
 
 //- Mandatory switch: on/off, yes/no, true/false
 bool readSwitch(const dictionary& dict, const word& key);

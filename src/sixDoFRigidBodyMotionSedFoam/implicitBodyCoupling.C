@@ -61,18 +61,11 @@ void Foam::implicitBodyCoupling::read(const dictionary& coeffs)
     const dictionary& dict =
         dictPtr ? *dictPtr : dictionary::null;
 
-    const wordList validKeys
-    ({"stiffness", "damping", "relaxationTime", "tolerance"});
-    for (const entry& e : dict)
-    {
-        if (!validKeys.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown keyword '" << e.keyword() << "' in "
-                << dict.name() << nl << "    valid: "
-                << flatOutput(validKeys) << nl << exit(FatalIOError);
-        }
-    }
+    sediment::checkKnownKeys
+    (
+        dict,
+        {"stiffness", "damping", "relaxationTime", "tolerance"}
+    );
 
     stiffness_ =
         sediment::readNonNegative(dict, "stiffness", dimForce/dimLength, 0);

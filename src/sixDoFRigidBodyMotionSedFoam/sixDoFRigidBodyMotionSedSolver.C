@@ -506,6 +506,23 @@ void Foam::sixDoFRigidBodyMotionSedSolver::checkCoefficients() const
 {
     const dictionary& coeffs = coeffDict();
 
+    // The keys of this class (header table) and of OpenFOAM's rigid body,
+    // its restart state and its stock solver
+    sediment::checkKnownKeys
+    (
+        coeffs,
+        {
+            "patches", "innerDistance", "outerDistance", "maxTravelFraction",
+            "mass", "massConvention", "rhoObject", "momentOfInertia",
+            "centreOfMass", "test", "CofGvelocity", "writeState", "forces",
+            "addedMassCoefficient", "implicitCoupling", "rho", "rhoInf", "g",
+            "solver", "constraints", "restraints", "accelerationRelaxation",
+            "accelerationDamping", "report", "initialCentreOfMass",
+            "initialOrientation", "orientation", "centreOfRotation",
+            "velocity", "acceleration", "angularMomentum", "torque"
+        }
+    );
+
     // Body density implied by the mass, against the enclosed volume: a
     // buoyancy-reduced mass shows up as a body lighter than the fluid
     const rigidBodyGeometry body

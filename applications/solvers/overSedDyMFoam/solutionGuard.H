@@ -115,26 +115,6 @@ class solutionGuard
 
     // Private Member Functions
 
-        //- FatalIOError for a keyword of solutionChecks that is not known
-        static void checkKeys(const dictionary& checks)
-        {
-            const wordList validKeys
-            ({
-                "maxVelocity", "maxNonConvergedSteps", "writeLastGood"
-            });
-
-            for (const word& key : checks.toc())
-            {
-                if (!validKeys.found(key))
-                {
-                    FatalIOErrorInFunction(checks)
-                        << "Unknown keyword '" << key << "' in "
-                        << checks.name() << nl << "    valid keywords: "
-                        << flatOutput(validKeys) << nl << exit(FatalIOError);
-                }
-            }
-        }
-
         //- maxNonConvergedSteps: an integer >= 0
         static label readStepCount(const dictionary& checks)
         {
@@ -206,7 +186,11 @@ public:
             (
                 controlDict.subOrEmptyDict("solutionChecks")
             );
-            checkKeys(checks);
+            sediment::checkKnownKeys
+            (
+                checks,
+                {"maxVelocity", "maxNonConvergedSteps", "writeLastGood"}
+            );
             maxVelocity_ = sediment::readPositive(checks, "maxVelocity", 1e3);
             maxNonConvergedSteps_ = readStepCount(checks);
             writeLastGood_ =
