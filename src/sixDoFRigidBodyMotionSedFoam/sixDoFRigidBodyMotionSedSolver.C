@@ -523,6 +523,17 @@ void Foam::sixDoFRigidBodyMotionSedSolver::checkCoefficients() const
         }
     );
 
+    // The rigid body's relaxation factors: 0 would freeze the body, above
+    // 1 over-relax it
+    for (const word key : {"accelerationRelaxation", "accelerationDamping"})
+    {
+        const scalar value = coeffs.lookupOrDefault<scalar>(key, 1);
+        if (!(value > 0 && value <= 1))
+        {
+            sediment::badValue(coeffs, key, value, "0 < " + key + " <= 1");
+        }
+    }
+
     // Body density implied by the mass, against the enclosed volume: a
     // buoyancy-reduced mass shows up as a body lighter than the fluid
     const rigidBodyGeometry body

@@ -145,6 +145,8 @@ Usage
         forces         | Sub-dictionary passed to forcesSed (field names, rhoFluid) | no | empty
         addedMassCoefficient | C_a of the added-mass estimate of the body update, >= 0 (0.5 sphere, 1 cylinder) | no | 0
         implicitCoupling | Implicit coupling with the medium's stiffness and damping (implicitBodyCoupling.H) | no | off
+        accelerationRelaxation | Relaxation of the force update (OpenFOAM's), 0 < value <= 1 | no | 1
+        accelerationDamping | Damping of the acceleration (OpenFOAM's), 0 < value <= 1 | no | 1
         rho            | Stock key of kinematic solvers (the pressures are dynamic here): 'rho rhoInf', sedFoam's pair, selects massConvention buoyancyReduced by default; otherwise ignored | no |
         rhoInf         | Stock key of kinematic solvers: its value is not used (rho_f is phaseb/rho) | no |
     \endtable
