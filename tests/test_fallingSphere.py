@@ -286,7 +286,8 @@ def test_fastest_fluid_reaches_the_standard_drag_plateau(fastest):
     terminal velocities, never with E1's series."""
     s = read_state(fastest)
     t, w = s["t"], -s["w"]
-    u_corr = tencate.terminal_velocity(960.0, 0.058)
+    e4 = tencate.FLUIDS["E4"]
+    u_corr = tencate.terminal_velocity(e4["rho"], e4["mu"])
     w_end, w_before = np.interp([1.2, 1.1], t, w)
     print(f"E4 M0 36.6 D: w(1.1) {w_before:.5f}, w(1.2) {w_end:.5f} m/s, standard drag "
           f"{u_corr:.5f} ({(w_end / u_corr - 1) * 100:+.2f} %), fall "
