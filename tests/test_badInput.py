@@ -18,10 +18,11 @@ The unmodified templates run to their end and write every step
 """
 
 import shutil
+import subprocess
 
 import pytest
 
-from conftest import run
+from conftest import foam_env, run
 from smallCases import (OVERSET_TUTORIAL, SPHERE_TUTORIAL, build_templates,
                         copy, time_dirs)
 
@@ -51,6 +52,33 @@ def edits(*steps):
         for step in steps:
             step(case)
     return edit
+
+
+def write(rel, text):
+    """Edit: add the file rel with the given text."""
+    def edit(case):
+        (case / rel).write_text(text)
+    return edit
+
+
+TURBULENCE_RAS = """FoamFile { version 2.0; format ascii; class dictionary;
+           location "constant"; object turbulenceProperties; }
+simulationType RAS;
+RAS { RASModel twophasekEpsilon; turbulence on; printCoeffs on; }
+"""
+
+SPHERE_WALL = "sphere          { type movingWallVelocity; value uniform (0 0 0); }"
+
+# The sphere template with sediment (alpha 0.1) and the schemes it needs
+SPHERE_WITH_SEDIMENT = [
+    replace("0/alpha.a", "internalField   uniform 0;",
+            "internalField   uniform 0.1;"),
+    replace("system/fvSchemes", "    div(phi.b,U.b)  Gauss linear;",
+            "    div(phi.b,U.b)  Gauss linear;\n"
+            "    div(phi,alpha)  Gauss upwind;\n"
+            "    div(phir,alpha) Gauss upwind;\n"
+            "    div(phi.a,U.a)  Gauss upwind;"),
+]
 
 
 def remove(rel):
@@ -209,6 +237,48 @@ MISTAKES = [
              "\nfunctions"),
      ["controlDict", "solutionChecks", "'maxNonConvergedSteps'",
       "an integer >= 0"]),
+    ("zero writeInterval", "column",
+     replace(CONTROL, "writeInterval 1;", "writeInterval 0;"),
+     ["controlDict", "writeInterval < 1 for writeControl timeStep"]),
+    ("fractional writeInterval of steps", "column",
+     replace(CONTROL, "writeInterval 1;", "writeInterval 1.5;"),
+     ["controlDict", "'writeInterval'", "1.5", "an integer >= 1"]),
+    ("negative writeInterval of run time", "column",
+     edits(replace(CONTROL, "writeControl timeStep;",
+                   "writeControl adjustableRunTime;"),
+           replace(CONTROL, "writeInterval 1;", "writeInterval -0.001;")),
+     ["controlDict", "'writeInterval'", "writeInterval > 0"]),
+    ("endTime before the start", "column",
+     replace(CONTROL, "endTime 0.003;", "endTime -0.003;"),
+     ["controlDict", "'endTime'", "endTime >= the start time 0"]),
+    ("no outer corrector", "column",
+     replace("system/fvSolution", "nOuterCorrectors 1;", "nOuterCorrectors 0;"),
+     ["fvSolution", "PIMPLE", "'nOuterCorrectors'", "an integer >= 1"]),
+    ("no pressure corrector", "column",
+     replace("system/fvSolution", "nCorrectors     2;", "nCorrectors 0;"),
+     ["fvSolution", "PIMPLE", "'nCorrectors'", "an integer >= 1"]),
+    ("negative non-orthogonal correctors", "column",
+     replace("system/fvSolution", "nNonOrthogonalCorrectors 0;",
+             "nNonOrthogonalCorrectors -1;"),
+     ["fvSolution", "PIMPLE", "'nNonOrthogonalCorrectors'", "an integer >= 0"]),
+    ("asymmetric preconditioner for the pressure", "column",
+     replace("system/fvSolution", "preconditioner  DIC;",
+             "preconditioner  DILU;"),
+     ["fvSolution.solvers.p_rbgh", "Unknown preconditioner 'DILU' for the "
+      "symmetric matrix", "did you mean 'DIC'?", "FDIC"]),
+    ("symmetric solver for the velocities", "column",
+     replace("system/fvSolution", "\"U.*\"\n    {\n        solver          PBiCGStab;",
+             "\"U.*\"\n    {\n        solver          PCG;"),
+     ["fvSolution.solvers.U", "Unknown solver 'PCG' for the asymmetric matrix",
+      "PBiCGStab"]),
+    ("misspelt smoother of alpha", "column",
+     replace("system/fvSolution",
+             "solver          PBiCGStab;\n        preconditioner  DILU;\n"
+             "        tolerance       1e-14;",
+             "solver          smoothSolver;\n        smoother  symGaussSeidl;\n"
+             "        tolerance       1e-14;"),
+     ["fvSolution.solvers.alpha.a", "Unknown smoother 'symGaussSeidl'",
+      "did you mean 'symGaussSeidel'?"]),
     ("zero deltaT", "column",
      replace(CONTROL, "deltaT 1e-3;", "deltaT 0;"),
      ["controlDict", "'deltaT'", "deltaT > 0"]),
@@ -267,6 +337,19 @@ MISTAKES = [
                    "    div(phi.a,U.a)  Gauss upwind;")),
      ["dynamicMeshDict", "'rhoObject'", "rhoObject 15", "0.828", "1811",
       "at least 1 %"]),
+    ("fixed wall velocity on the moving body", "sphere",
+     replace("0/U.b", SPHERE_WALL, "sphere { type noSlip; }"),
+     ["0/U.b", "Velocity condition 'noSlip' of U.b", "patch 'sphere'",
+      "movingWallVelocity (no slip) or movingSlipWallVelocity (slip)"]),
+    ("stock slip of the sediment on the moving body", "sphere",
+     edits(replace("0/U.a", SPHERE_WALL, "sphere { type slip; }"),
+           *SPHERE_WITH_SEDIMENT),
+     ["0/U.a", "Velocity condition 'slip' of U.a", "patch 'sphere'",
+      "movingWallVelocity (no slip) or movingSlipWallVelocity (slip)"]),
+    ("turbulence model asked for", "column",
+     write("constant/turbulenceProperties", TURBULENCE_RAS),
+     ["constant/turbulenceProperties", "'RAS'", "'simulationType'",
+      "valid: laminar (this solver is laminar"]),
     ("innerDistance >= outerDistance", "sphere",
      replace(DYNAMIC, "innerDistance   0.005;", "innerDistance 0.05;"),
      ["dynamicMeshDict", "'innerDistance'", "'outerDistance'",
@@ -361,12 +444,95 @@ def test_template_runs(templates, tmp_path, template):
     assert len(time_dirs(case)) == 3, time_dirs(case)
 
 
+def test_laminar_turbulence_properties_run(templates, tmp_path):
+    """sedFoam's turbulenceProperties of a laminar case (simulationType
+    laminar, with its RAS sub-dictionary) is accepted: the column runs to its
+    end."""
+    case = copy(templates["column"], tmp_path / "laminar")
+    write("constant/turbulenceProperties",
+          TURBULENCE_RAS.replace("simulationType RAS;",
+                                 "simulationType laminar;"))(case)
+    run("overSedDyMFoam", case, log="log.overSedDyMFoam", timeout=120)
+    assert len(time_dirs(case)) == 3, time_dirs(case)
+
+
 @pytest.mark.parametrize("name,template,edit,expected", MISTAKES,
                          ids=[m[0] for m in MISTAKES])
 def test_bad_input(templates, tmp_path, name, template, edit, expected):
     case = copy(templates[template], tmp_path / "case")
     edit(case)
     check_refused(case, name, expected)
+
+
+# Every keyword of every dictionary misspelt --------------------------------
+
+# (template, file, sub-dictionary or None): the material dictionaries, the
+# 6-DoF coefficients and the forcesSed function object
+KEYED_DICTIONARIES = [
+    ("rheology", TRANSPORT, None),
+    ("rheology", TRANSPORT, "phasea"),
+    ("rheology", TRANSPORT, "phaseb"),
+    ("rheology", INTERFACIAL, None),
+    ("rheology", PP, None),
+    ("rheology", RHEOLOGY, None),
+    ("sphere", DYNAMIC, "sixDoFRigidBodyMotionCoeffs"),
+    ("sphere", CONTROL, "functions/forces"),
+]
+
+
+def misspelt(key):
+    """A typing mistake one edit away: the case lost (hexp for hExp), else a
+    letter dropped (Fricton), else a short key's letter doubled (dd)."""
+    if key.lower() != key:
+        return key.lower()
+    if len(key) >= 3:
+        return key[:-2] + key[-1]
+    return key + key[-1]
+
+
+def keywords(case, rel, sub):
+    out = run(f"foamDictionary {rel}" + (f" -entry {sub}" if sub else "")
+              + " -keywords", case).stdout
+    return [k for k in out.split() if k != "FoamFile"]
+
+
+def rename(case, rel, sub, key, new):
+    """Rename the entry key (a value or a sub-dictionary) of sub in rel."""
+    path = f"{sub}/{key}" if sub else key
+    newpath = f"{sub}/{new}" if sub else new
+    value = run(f"foamDictionary {rel} -entry {path} -value", case).stdout
+    run(f"foamDictionary {rel} -entry {path} -remove", case)
+    proc = subprocess.run(["foamDictionary", rel, "-entry", newpath, "-add",
+                           value.strip()], cwd=case, env=foam_env(),
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True, check=True)
+    return proc
+
+
+@pytest.mark.parametrize("template,rel,sub", KEYED_DICTIONARIES,
+                         ids=[f"{t}:{r.split('/')[-1]}" + (f":{s}" if s else "")
+                              for t, r, s in KEYED_DICTIONARIES])
+def test_every_keyword_misspelt(templates, tmp_path, template, rel, sub):
+    """Each keyword of the dictionary, misspelt in turn with its value kept,
+    is refused before the first step: the message names the file, the
+    misspelt keyword and the one meant ("did you mean" for an optional one,
+    "Missing keyword" for a mandatory one)."""
+    keys = keywords(templates[template], rel, sub)
+    assert len(keys) >= 2, keys
+    failed = {}
+    for key in keys:
+        wrong = misspelt(key)
+        case = copy(templates[template], tmp_path / wrong)
+        rename(case, rel, sub, key, wrong)
+        try:
+            fatal = check_refused(case, wrong,
+                                  [rel.split("/")[-1], f"'{wrong}'"])
+            assert (f"did you mean '{key}'" in fatal
+                    or f"Missing keyword '{key}'" in fatal), fatal
+        except AssertionError as err:
+            failed[key] = str(err)[-600:]
+        shutil.rmtree(case)
+    assert not failed, "\n\n".join(f"{k}: {m}" for k, m in failed.items())
 
 
 # Overset mesh without zoneID -----------------------------------------------

@@ -19,7 +19,10 @@ digits (exact round trip of a double), every 0.04 s:
   without which the velocity jumps by 7e-4 relative in the first step.)
 """
 
+import os
 import pathlib
+import re
+import time
 
 import numpy as np
 import pytest
@@ -95,6 +98,25 @@ def test_parallel_run_writes_the_motion_state(parallel):
         state = pathlib.Path(parallel) / proc / END / "uniform" \
             / "sixDoFRigidBodyMotionState"
         assert state.is_file(), state
+
+
+def test_case_files_newer_than_their_decomposed_copies_are_named(
+        parallel, sphere, tmp_path):
+    """A field of 0/ edited after decomposePar is ignored by a -parallel run
+    (it reads processor*/0): the run warns, naming the file; a fresh
+    decomposition does not warn."""
+    warning = "newer than their decomposed copies"
+    assert warning not in (parallel / "log.overSedDyMFoam").read_text()
+    case = copy(sphere, tmp_path / "edited")
+    set_controls(case, endTime="0")
+    run("decomposePar", case, log="log.decomposePar")
+    edited = case / "0" / "U.b"
+    later = time.time() + 60
+    os.utime(edited, (later, later))
+    out = run("mpirun -np 2 overSedDyMFoam -parallel", case, timeout=120).stdout
+    message = re.search(warning + r".*?: (\d+\(.*?\))", out, re.S)
+    assert message, out[-3000:]
+    assert message.group(1) == "1(0/U.b)"
 
 
 def test_serial_restart_continues_exactly(serial, sphere, tmp_path):

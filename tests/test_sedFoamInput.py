@@ -168,6 +168,43 @@ def test_malformed_dimensioned_entry(tmp_path):
     assert "'Fr Fr [1 -1 -2 0 0 0 0] <value>;'" in fatal
 
 
+# Keywords of sedFoam's cases that this solver does not use (file, entries)
+SEDFOAM_IGNORED = [
+    ("transportProperties", "phasea { d_l 2e-4; ", ["d_l"]),
+    ("ppProperties", "eta 3; p 5; ", ["eta", "p"]),
+    ("granularRheologyProperties",
+     "n 2.5; BulkFactor 0; alpha_c 0.585; K_dila 0; PaMin 1e-6; "
+     "tau_inv_min 1e-12; granularCohesion off; ",
+     ["n", "BulkFactor", "alpha_c", "K_dila", "PaMin", "tau_inv_min",
+      "granularCohesion"]),
+]
+
+
+def test_sedfoam_keywords_are_listed_as_ignored(tmp_path, plain):
+    """The keywords that sedFoam's cases give and this solver does not use
+    change nothing (bit for bit) and are listed once per file in the log as
+    ignored; a keyword unknown to both is refused with the nearest one."""
+    case = make_case(tmp_path, "sedfoam", edits=[
+        ("transportProperties", "phasea {", SEDFOAM_IGNORED[0][1])])
+    for fname, entries, _ in SEDFOAM_IGNORED[1:]:
+        path = case / "constant" / fname
+        path.write_text(path.read_text() + "\n" + entries + "\n")
+    _, rows, out = table(case)
+    assert rows == plain[1]
+    for fname, _, keys in SEDFOAM_IGNORED:
+        found = re.findall(r"Keywords of \S*" + fname + r"(?:\.phasea)?\"? not "
+                           r"used with the models selected \(ignored\): "
+                           r"\d+\((.*)\)", out)
+        assert len(found) == 1, (fname, found)
+        assert set(keys) <= set(found[0].split()), (fname, found)
+
+    fatal = refused(make_case(tmp_path, "unknown", edits=[
+        ("granularRheologyProperties", "Dsmall", "BulkFactr 0; Dsmall")]))
+    assert "Unknown keyword 'BulkFactr'" in fatal
+    assert "granularRheologyProperties" in fatal
+    assert "did you mean 'BulkFactor'?" in fatal
+
+
 def test_coulomb_is_mu_of_I_with_mu2_equal_mus(tmp_path):
     """Coulomb: mu(I) = mus everywhere, the closures of MuI with
     mu2 = mus bit for bit; mu2 and I0 of the file are not used (logged)."""
@@ -182,7 +219,11 @@ def test_coulomb_is_mu_of_I_with_mu2_equal_mus(tmp_path):
     assert np.all(muI == 0.38)
     assert "FrictionModel: Coulomb" in out
     assert "Coulomb: mu(I) of MuI with mu2 = mus = 0.38" in out
-    assert "not used: 2(mu2 I0)" in out
+    ignored = re.search(r"Keywords of \S*granularRheologyProperties\"? not used "
+                        r"with the models selected \(ignored\): \d+\((.*)\)",
+                        out)
+    assert ignored, out
+    assert set(ignored.group(1).split()) == {"mu2", "I0"}
 
 
 SEDFOAM_ONLY = [
@@ -434,6 +475,8 @@ def test_sedfoam_cylinder_mass_on_a_10mm_deep_mesh(tmp_path):
         shutil.copytree(CYLINDER_TUTORIAL / sub, case / sub)
     shutil.copytree(case / "0.orig", case / "0")
     (case / DYNAMIC).write_text(CYLINDER_DYNAMIC)
+    # the walls of the moving cylinder move with it
+    run(f"'{CYLINDER_TUTORIAL}/bin/setCylinderBC' . NoSlip free", case)
     run(f"./setMesh -case '{case}' M0", CYLINDER_TUTORIAL)
     run("blockMesh", case, log="log.blockMesh")
     run("transformPoints -scale '(1 1 6.666666666666667)'", case,

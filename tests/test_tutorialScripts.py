@@ -146,8 +146,9 @@ def test_morphing_stops_before_its_cells_fold(tmp_path):
     log = (case / "log.overSedDyMFoam").read_text()
     limit = 2 * (0.0119813 - 0.005) / np.pi
     start = re.search(r"the cells fold at a travel of (\S+) m .* the run stops "
-                      r"at (\S+) m \(maxTravelFraction 0.9\)", log)
+                      r"at (\S+) m \(maxTravelFraction (\S+)\)", log)
     assert start, log[:5000]
+    assert float(start.group(3)) == 0.9
     assert float(start.group(1)) == pytest.approx(limit, rel=1e-4)
     assert float(start.group(2)) == pytest.approx(0.9 * limit, rel=1e-4)
     stop = re.search(r"Mesh folding at displacement (\S+) m, limit (\S+) m", log)

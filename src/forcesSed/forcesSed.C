@@ -67,6 +67,7 @@ void Foam::functionObjects::forcesSed::readPatches(const dictionary& dict)
 {
     const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
 
+    sediment::requireEntry(dict, "patches", "the body's patches, e.g. (sphere)");
     const wordRes selection(dict.get<wordRes>("patches"));
 
     // Each entry must select something: a misspelt body patch would
@@ -156,6 +157,36 @@ Foam::scalar Foam::functionObjects::forcesSed::readPhaseDensity
     }
 
     return deflt;
+}
+
+
+void Foam::functionObjects::forcesSed::checkKeywords
+(
+    const dictionary& dict
+) const
+{
+    // The keywords of the header table and of every function object's
+    // controls; OpenFOAM's forces and sedFoam's keywords without a meaning
+    // here are accepted and logged as ignored
+    sediment::checkKeywords
+    (
+        dict,
+        {
+            "type", "libs", "patches", "CofR", "origin", "coordinateSystem",
+            "coordinateRotation", "rotation", "e1", "e2", "e3", "rhoObject",
+            "mass", "rhoFluid", "rhoSolid", "alpha", "p", "pS", "Ua", "Ub",
+            "muEff", "muFra", "log", "writeToFile", "writePrecision",
+            "writeSurfaceStress", "useUserTime", "region", "enabled",
+            "timeStart", "timeEnd", "controlMode", "triggerStart",
+            "triggerEnd", "executeControl", "executeInterval",
+            "writeControl", "writeInterval", "outputControl",
+            "outputInterval", "deltaTCoeff", "nStepsToStartTimeChange"
+        },
+        {
+            "U", "rho", "rhoInf", "pRef", "porosity", "directForceDensity",
+            "fD", "binData", "writeFields", "p_hyd", "p_rbgh", "alpha.a"
+        }
+    );
 }
 
 
@@ -553,6 +584,8 @@ bool Foam::functionObjects::forcesSed::read(const dictionary& dict)
 
     log = dict.lookupOrDefault<bool>("log", logDefault_);
     writeSurfaceStress_ = dict.lookupOrDefault("writeSurfaceStress", false);
+
+    checkKeywords(dict);
 
     readPatches(dict);
 

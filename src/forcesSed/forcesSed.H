@@ -349,6 +349,11 @@ private:
             const FixedList<vector, nContributions>& values
         ) const;
 
+        //- FatalIOError for a keyword that is not in the table above;
+        //- the keywords of OpenFOAM's forces and of sedFoam's forcesSed
+        //- that have no meaning here are logged as ignored
+        void checkKeywords(const dictionary& dict) const;
+
         //- Read rhoFluid, default phaseb/rho of transportProperties
         void readRhoFluid(const dictionary& dict);
 

@@ -225,11 +225,7 @@ Foam::scalar inOpenRange
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-Foam::word Foam::sediment::nearestKey
-(
-    const word& key,
-    const wordList& validKeys
-)
+Foam::label Foam::sediment::editDistance(const word& a, const word& b)
 {
     // Levenshtein distance of the lower-case names
     const auto lower = [](const word& w)
@@ -241,34 +237,44 @@ Foam::word Foam::sediment::nearestKey
         }
         return out;
     };
-    const std::string a(lower(key));
+    const std::string x(lower(a)), y(lower(b));
 
+    labelList previous(y.size() + 1), current(y.size() + 1);
+    forAll(previous, j)
+    {
+        previous[j] = j;
+    }
+    for (size_t i = 1; i <= x.size(); ++i)
+    {
+        current[0] = i;
+        for (size_t j = 1; j <= y.size(); ++j)
+        {
+            current[j] = min
+            (
+                min(previous[j] + 1, current[j - 1] + 1),
+                previous[j - 1] + (x[i - 1] == y[j - 1] ? 0 : 1)
+            );
+        }
+        previous = current;
+    }
+    return previous[y.size()];
+}
+
+
+Foam::word Foam::sediment::nearestKey
+(
+    const word& key,
+    const wordList& validKeys
+)
+{
     word nearest;
     label best = labelMax;
     for (const word& valid : validKeys)
     {
-        const std::string b(lower(valid));
-        labelList previous(b.size() + 1), current(b.size() + 1);
-        forAll(previous, j)
+        const label distance = editDistance(key, valid);
+        if (distance < best)
         {
-            previous[j] = j;
-        }
-        for (size_t i = 1; i <= a.size(); ++i)
-        {
-            current[0] = i;
-            for (size_t j = 1; j <= b.size(); ++j)
-            {
-                current[j] = min
-                (
-                    min(previous[j] + 1, current[j - 1] + 1),
-                    previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)
-                );
-            }
-            previous = current;
-        }
-        if (previous[b.size()] < best)
-        {
-            best = previous[b.size()];
+            best = distance;
             nearest = valid;
         }
     }
@@ -282,17 +288,45 @@ void Foam::sediment::checkKnownKeys
     const wordList& validKeys
 )
 {
+    checkKeywords(dict, validKeys, wordList());
+}
+
+
+void Foam::sediment::checkKeywords
+(
+    const dictionary& dict,
+    const wordList& used,
+    const wordList& accepted
+)
+{
+    wordList ignored;
     for (const entry& e : dict)
     {
-        if (!validKeys.found(e.keyword()))
+        const word& key = e.keyword();
+        if (used.found(key))
         {
-            FatalIOErrorInFunction(dict)
-                << "Unknown keyword '" << e.keyword() << "' in "
-                << dict.name() << " (did you mean '"
-                << nearestKey(e.keyword(), validKeys) << "'?)" << nl
-                << "    valid keywords: " << flatOutput(validKeys) << nl
-                << exit(FatalIOError);
+            continue;
         }
+        if (accepted.found(key))
+        {
+            ignored.append(key);
+            continue;
+        }
+
+        wordList valid(used);
+        valid.append(accepted);
+        FatalIOErrorInFunction(dict)
+            << "Unknown keyword '" << key << "' in " << dict.name()
+            << " (did you mean '" << nearestKey(key, valid) << "'?)" << nl
+            << "    valid keywords: " << flatOutput(valid) << nl
+            << exit(FatalIOError);
+    }
+
+    if (ignored.size())
+    {
+        Info<< "Keywords of " << dict.name()
+            << " not used with the models selected (ignored): "
+            << flatOutput(ignored) << endl;
     }
 }
 
@@ -306,11 +340,29 @@ void Foam::sediment::requireEntry
 {
     if (!dict.found(key))
     {
+        // The keywords given that are a typing mistake away from key (at
+        // most a third of its letters wrong) are named
+        const wordList found(dict.toc());
+        wordList misspelt;
+        for (const word& given : found)
+        {
+            if (3*editDistance(key, given) <= label(key.size()) + 2)
+            {
+                misspelt.append(given);
+            }
+        }
+
         FatalIOErrorInFunction(dict)
             << "Missing keyword '" << key << "' in " << dict.name() << nl
             << "    valid: " << valid.c_str() << nl
-            << "    keywords found: " << flatOutput(dict.toc()) << nl
-            << exit(FatalIOError);
+            << "    keywords found: " << flatOutput(found) << nl;
+        for (const word& given : misspelt)
+        {
+            FatalIOError
+                << "    is '" << given << "' a misspelling of '" << key
+                << "'?" << nl;
+        }
+        FatalIOError<< exit(FatalIOError);
     }
 }
 
@@ -337,6 +389,29 @@ bool Foam::sediment::readSwitch(const dictionary& dict, const word& key)
 
     badValue(dict, key, entryText(e), valid);
     return false;
+}
+
+
+Foam::label Foam::sediment::readCount
+(
+    const dictionary& dict,
+    const word& key,
+    const label minimum,
+    const label deflt
+)
+{
+    if (!dict.found(key))
+    {
+        return deflt;
+    }
+
+    const string valid("an integer >= " + Foam::name(minimum));
+    const scalar value = readNumber(dict, key, valid, nullptr);
+    if (!(value >= minimum && value == scalar(label(value))))
+    {
+        badValue(dict, key, value, valid);
+    }
+    return label(value);
 }
 
 

@@ -20,7 +20,15 @@ Description
 
     checkKnownKeys rejects a keyword that a dictionary does not know, with
     the valid keywords and the nearest one ("did you mean hExp?"), so that a
-    misspelt optional keyword is not silently ignored.
+    misspelt optional keyword is not silently ignored.  checkKeywords does
+    the same for a dictionary whose valid keywords are of two kinds: those
+    that this solver reads for the models selected, and those that it
+    accepts and ignores (keywords of sedFoam, or of models not selected).
+    The second kind, when present, is listed once in the log:
+    \verbatim
+        Keywords of "constant/granularRheologyProperties" not used with
+        the models selected (ignored): 2(alphaMaxG Bphi)
+    \endverbatim
 
     The readers that take a dimensionSet also accept sedFoam's dimensioned
     forms, as dimensionedScalar reads them:
@@ -62,6 +70,9 @@ void requireEntry
     const string& valid
 );
 
+//- Edit (Levenshtein) distance of a and b, ignoring case
+label editDistance(const word& a, const word& b);
+
 //- The valid key nearest to key (edit distance, ignoring case)
 word nearestKey(const word& key, const wordList& validKeys);
 
@@ -69,6 +80,16 @@ word nearestKey(const word& key, const wordList& validKeys);
 //- naming the file, the key, the valid keys and the nearest one ("did you
 //- mean ...?")
 void checkKnownKeys(const dictionary& dict, const wordList& validKeys);
+
+//- As checkKnownKeys with the valid keys used + accepted; the accepted keys
+//- that dict has and that are not used are listed once in the log as
+//- ignored
+void checkKeywords
+(
+    const dictionary& dict,
+    const wordList& used,
+    const wordList& accepted
+);
 
 //- Mandatory switch: on/off, yes/no, true/false
 bool readSwitch(const dictionary& dict, const word& key);
@@ -102,6 +123,15 @@ scalar readInOpenRange
     scalar lower,
     scalar upper,
     scalar deflt
+);
+
+//- Optional entry, an integer >= minimum when present
+label readCount
+(
+    const dictionary& dict,
+    const word& key,
+    const label minimum,
+    const label deflt
 );
 
 //- Mandatory entry of dimensions dims, must be > 0

@@ -153,6 +153,64 @@ bool firstAccelerationUpdateInProcess = true;
 // - the point displacement of the current time;
 // - on an overset mesh, the zone of each cell (zoneID): this motion solver
 //   is built before the overset stencil, which reads it.
+// A restart (a start time written by a run: it has uniform/time) continues
+// the body only with its state and the moved points of that time; without
+// them the body would silently start again from the coefficients
+void checkRestart(const Foam::polyMesh& mesh)
+{
+    using namespace Foam;
+
+    const Time& time = mesh.time();
+    if (!isFile(time.timePath()/"uniform"/"time"))
+    {
+        return;
+    }
+
+    IOobject stateIO(motionStateIO(mesh, IOobject::READ_IF_PRESENT));
+    if (!stateIO.typeHeaderOk<IOdictionary>(true))
+    {
+        FatalIOErrorInFunction(time.controlDict())
+            << "Restart from time " << time.timeName() << " without the body"
+            << " state: missing " << stateIO.objectPath() << nl
+            << "    valid: a time written by overSedDyMFoam, which writes the"
+            << " state of the moving body with every time (or start from"
+            << " the initial time)" << nl
+            << exit(FatalIOError);
+    }
+
+    const IOdictionary state(stateIO);
+    for
+    (
+        const word key
+      : {
+            "centreOfRotation", "orientation", "velocity", "acceleration",
+            "angularMomentum", "torque"
+        }
+    )
+    {
+        sediment::requireEntry
+        (
+            state,
+            key,
+            "the complete state written with the time"
+        );
+    }
+
+    if (mesh.pointsInstance() != time.timeName())
+    {
+        FatalIOErrorInFunction(time.controlDict())
+            << "Restart from time " << time.timeName() << " of a moving mesh"
+            << " without its moved points: missing "
+            << time.timePath()/mesh.meshDir()/"points" << nl
+            << "    (the mesh would be read from " << mesh.pointsInstance()
+            << " while the body state is that of " << time.timeName() << ")"
+            << nl << "    valid: a time written by overSedDyMFoam, which"
+            << " writes polyMesh/points with every time of a moving mesh"
+            << nl << exit(FatalIOError);
+    }
+}
+
+
 const Foam::IOdictionary& checkMeshFields
 (
     const Foam::polyMesh& mesh,
@@ -216,6 +274,8 @@ const Foam::IOdictionary& checkMeshFields
             << " e.g. copy it from 0.orig" << nl
             << exit(FatalIOError);
     }
+
+    checkRestart(mesh);
 
     return dict;
 }
@@ -400,12 +460,52 @@ Foam::dictionary Foam::sixDoFRigidBodyMotionSedSolver::massCoefficients
 }
 
 
+void Foam::sixDoFRigidBodyMotionSedSolver::checkKeywords
+(
+    const dictionary& coeffs
+)
+{
+    // The keys of this class (header table) and of OpenFOAM's rigid body,
+    // its restart state and its stock solver, checked before any is read
+    sediment::checkKnownKeys
+    (
+        coeffs,
+        {
+            "patches", "innerDistance", "outerDistance", "maxTravelFraction",
+            "mass", "massConvention", "rhoObject", "momentOfInertia",
+            "centreOfMass", "test", "CofGvelocity", "writeState", "forces",
+            "addedMassCoefficient", "implicitCoupling", "rho", "rhoInf", "g",
+            "solver", "constraints", "restraints", "accelerationRelaxation",
+            "accelerationDamping", "report", "initialCentreOfMass",
+            "initialOrientation", "orientation", "centreOfRotation",
+            "velocity", "acceleration", "angularMomentum", "torque"
+        }
+    );
+
+    sediment::requireEntry
+    (
+        coeffs,
+        "patches",
+        "the body's patches, e.g. (sphere)"
+    );
+    sediment::requireEntry
+    (
+        coeffs,
+        "solver",
+        "a sub-dictionary { type Newmark; } (Newmark, symplectic or"
+        " CrankNicolson)"
+    );
+}
+
+
 Foam::dictionary Foam::sixDoFRigidBodyMotionSedSolver::bodyCoefficients
 (
     const polyMesh& mesh,
     const dictionary& coeffs
 )
 {
+    checkKeywords(coeffs);
+
     // Every entry of 'patches' must match a patch
     const wordRes patches(coeffs.get<wordRes>("patches"));
     for (const wordRe& patchName : patches)
@@ -505,23 +605,6 @@ Foam::dictionary Foam::sixDoFRigidBodyMotionSedSolver::bodyCoefficients
 void Foam::sixDoFRigidBodyMotionSedSolver::checkCoefficients() const
 {
     const dictionary& coeffs = coeffDict();
-
-    // The keys of this class (header table) and of OpenFOAM's rigid body,
-    // its restart state and its stock solver
-    sediment::checkKnownKeys
-    (
-        coeffs,
-        {
-            "patches", "innerDistance", "outerDistance", "maxTravelFraction",
-            "mass", "massConvention", "rhoObject", "momentOfInertia",
-            "centreOfMass", "test", "CofGvelocity", "writeState", "forces",
-            "addedMassCoefficient", "implicitCoupling", "rho", "rhoInf", "g",
-            "solver", "constraints", "restraints", "accelerationRelaxation",
-            "accelerationDamping", "report", "initialCentreOfMass",
-            "initialOrientation", "orientation", "centreOfRotation",
-            "velocity", "acceleration", "angularMomentum", "torque"
-        }
-    );
 
     // The rigid body's relaxation factors: 0 would freeze the body, above
     // 1 over-relax it

@@ -304,6 +304,11 @@ private:
             const dictionary& coeffs
         );
 
+        //- FatalIOError for an unknown keyword of the coefficients (with
+        //- the nearest valid one) or a missing patches or solver, before
+        //- OpenFOAM's rigid body reads them
+        static void checkKeywords(const dictionary& coeffs);
+
         //- Check the patches; the coefficients with the real mass, and
         //- with the body properties from the geometry of the patches when
         //- rhoObject is given
@@ -366,6 +371,12 @@ public:
         const sixDoFRigidBodyMotion& motion() const
         {
             return motion_;
+        }
+
+        //- The body's patches (names, regular expressions or groups)
+        const wordRes& patches() const
+        {
+            return patches_;
         }
 
         //- Points of the moved mesh

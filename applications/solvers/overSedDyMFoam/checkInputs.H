@@ -17,7 +17,15 @@ Description
 
     - system/controlDict: deltaT > 0, and with adjustTimeStep maxCo,
       maxAlphaCo, maxDeltaT > 0 (solutionChecks is checked by the guard,
-      solutionGuard.H);
+      solutionGuard.H); writeInterval > 0 (an integer >= 1 with
+      writeControl timeStep); endTime not before the start time; every
+      function object has a type;
+    - system/fvSolution PIMPLE: nOuterCorrectors and nCorrectors integers
+      >= 1, nNonOrthogonalCorrectors an integer >= 0;
+    - -parallel: the start time's fields and constant/polyMesh of the case
+      are not newer than their decomposed copies (a warning names them);
+    - constant/turbulenceProperties, when present, asks for laminar flow
+      (simulationType laminar: the solver has no turbulence model);
     - the boundary values of alpha.a lie in [0, alphaMax] (checkAlpha.H
       checks the internal field);
     - system/fvSchemes: the sections without a default scheme ('default
@@ -44,6 +52,52 @@ Description
         sediment::readPositive(controlDict, "maxCo", 1);
         sediment::readPositive(controlDict, "maxAlphaCo", 1);
         sediment::readPositive(controlDict, "maxDeltaT", GREAT);
+    }
+
+    // Writing and the end time: a zero or negative interval would never
+    // write (or divide by zero), an end before the start runs nothing
+    const word writeControl
+    (
+        controlDict.lookupOrDefault<word>("writeControl", "timeStep")
+    );
+    if (writeControl == "timeStep")
+    {
+        sediment::readCount(controlDict, "writeInterval", 1, 1);
+    }
+    else
+    {
+        sediment::readPositive(controlDict, "writeInterval", 1);
+    }
+    if (runTime.endTime().value() < runTime.startTime().value())
+    {
+        sediment::badValue
+        (
+            controlDict,
+            "endTime",
+            runTime.endTime().value(),
+            "endTime >= the start time " + name(runTime.startTime().value())
+        );
+    }
+
+    // PIMPLE: at least one outer corrector and one pressure corrector,
+    // otherwise nothing (or no pressure) is solved
+    sediment::readCount(pimple.dict(), "nOuterCorrectors", 1, 1);
+    sediment::readCount(pimple.dict(), "nCorrectors", 1, 1);
+    sediment::readCount(pimple.dict(), "nNonOrthogonalCorrectors", 0, 0);
+
+    // Every function object names its type (OpenFOAM's own reader would
+    // not name a misspelt keyword)
+    for (const entry& e : controlDict.subOrEmptyDict("functions"))
+    {
+        if (e.isDict())
+        {
+            sediment::requireEntry
+            (
+                e.dict(),
+                "type",
+                "the type of the function object, e.g. forcesSed"
+            );
+        }
     }
 
     // The terms of system/fvSchemes for the options of the case
@@ -84,6 +138,81 @@ Description
         }
 
         schemeTerms(options).check(mesh);
+    }
+
+    // -parallel reads the decomposed copies: a case file edited after
+    // decomposePar would be silently ignored
+    if (Pstream::parRun() && Pstream::master())
+    {
+        const fileName caseDir(runTime.globalPath());
+        const fileName processorDir(runTime.path());
+        const auto modified = [](const fileName& name)
+        {
+            return isFile(name, false)
+              ? lastModified(name) : lastModified(name + ".gz");
+        };
+
+        wordList newer;
+        for
+        (
+            const fileName& dir
+          : {fileName(runTime.timeName()), fileName("constant/polyMesh")}
+        )
+        {
+            for (const fileName& file : readDir(caseDir/dir, fileName::FILE))
+            {
+                const fileName copy(processorDir/dir/file);
+                if (isFile(copy) && modified(caseDir/dir/file) > modified(copy))
+                {
+                    newer.append(dir/file);
+                }
+            }
+        }
+        if (newer.size())
+        {
+            WarningInFunction
+                << "Files of the case newer than their decomposed copies in "
+                << processorDir.name() << " (the run reads the copies; run"
+                << " decomposePar -force to use them): "
+                << flatOutput(newer) << nl << endl;
+        }
+    }
+
+    // The solver is laminar: sedFoam's turbulence models are not
+    // implemented, so a case that asks for one must not run without them
+    {
+        IOobject turbulenceIO
+        (
+            "turbulenceProperties",
+            runTime.constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+        if (turbulenceIO.typeHeaderOk<IOdictionary>(true))
+        {
+            const IOdictionary turbulenceProperties(turbulenceIO);
+            const word simulationType
+            (
+                turbulenceProperties.lookupOrDefault<word>
+                (
+                    "simulationType",
+                    "laminar"
+                )
+            );
+            if (simulationType != "laminar")
+            {
+                sediment::badValue
+                (
+                    turbulenceProperties,
+                    "simulationType",
+                    simulationType,
+                    "laminar (this solver is laminar: sedFoam's RAS models,"
+                    " LES and kinetic theory are not implemented)"
+                );
+            }
+        }
     }
 
     // Boundary values of alpha.a (coupled patches hold neighbour cell

@@ -41,6 +41,12 @@ const dimensionedScalar alphaDiffusion
     dimViscosity,
     sediment::readNonNegative(transportProperties, "alphaDiffusion", 0)
 );
+sediment::checkKeywords
+(
+    transportProperties,
+    {"phasea", "phaseb", "nuMax", "alphaSmall", "alphaDiffusion"},
+    sediment::acceptedKeywords::transportProperties
+);
 
 
 // Closures ------------------------------------------------------------------

@@ -53,6 +53,9 @@ Description
 
 #include "sedimentPhase.H"
 #include "sedimentChecks.H"
+#include "linearSolverChecks.H"
+#include "acceptedKeywords.H"
+#include "movingSlipWallVelocityFvPatchVectorField.H"
 #include "interfacialDrag.H"
 #include "ppModel.H"
 #include "granularRheology.H"
@@ -62,6 +65,7 @@ Description
 #include "schemeTerms.H"
 #include "forcesSed.H"
 #include "lastGoodState.H"
+#include "timeWriteMark.H"
 #include "sixDoFRigidBodyMotionSedSolver.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -80,6 +84,11 @@ int main(int argc, char *argv[])
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
+
+    // A start time left incomplete by an interrupted write is refused
+    // before its files are read
+    timeWriteMark::checkStart(runTime);
+
     #include "createDynamicFvMesh.H"
 
     pimpleControl pimple(mesh);
@@ -88,6 +97,8 @@ int main(int argc, char *argv[])
     #include "createFields.H"
     #include "createOversetFields.H"
     #include "createFaceVelocities.H"
+    #include "checkLinearSolvers.H"
+    #include "checkMovingWalls.H"
 
     #include "CourantNos.H"
     #include "setInitialDeltaT.H"
@@ -148,14 +159,21 @@ int main(int argc, char *argv[])
 
         p_hyd = rhob*gh;
 
-        runTime.write();
+        if (runTime.writeTime())
+        {
+            timeWriteMark mark(runTime);
+            mark.complete(mark.write(runTime, false));
+        }
 
         runTime.printExecutionTime(Info);
 
         // SIGTERM, SIGINT or SIGHUP: write the current time and stop
         if (const int sig = solutionGuard::signalReceived())
         {
-            runTime.writeNow();
+            {
+                timeWriteMark mark(runTime);
+                mark.complete(mark.write(runTime, true));
+            }
             Info<< nl << "Stopped by signal " << sig << " at time "
                 << runTime.timeName() << " (written)" << nl << endl;
 
@@ -168,7 +186,8 @@ int main(int argc, char *argv[])
     // puts it off the write interval
     if (runTime.timeIndex() > runTime.startTimeIndex() && !runTime.writeTime())
     {
-        runTime.writeNow();
+        timeWriteMark mark(runTime);
+        mark.complete(mark.write(runTime, true));
     }
 
     Info<< "End\n" << endl;

@@ -115,24 +115,6 @@ class solutionGuard
 
     // Private Member Functions
 
-        //- maxNonConvergedSteps: an integer >= 0
-        static label readStepCount(const dictionary& checks)
-        {
-            const scalar nSteps =
-                sediment::readNonNegative(checks, "maxNonConvergedSteps", 20);
-            if (nSteps != scalar(label(nSteps)))
-            {
-                sediment::badValue
-                (
-                    checks,
-                    "maxNonConvergedSteps",
-                    nSteps,
-                    "an integer >= 0"
-                );
-            }
-            return label(nSteps);
-        }
-
         //- Record a failure at a cell (the first one found on any processor
         //- is reported)
         void fail(const string& what, const label celli, const string& value)
@@ -192,7 +174,8 @@ public:
                 {"maxVelocity", "maxNonConvergedSteps", "writeLastGood"}
             );
             maxVelocity_ = sediment::readPositive(checks, "maxVelocity", 1e3);
-            maxNonConvergedSteps_ = readStepCount(checks);
+            maxNonConvergedSteps_ =
+                sediment::readCount(checks, "maxNonConvergedSteps", 0, 20);
             writeLastGood_ =
                 checks.lookupOrDefault<Switch>("writeLastGood", true);
 

@@ -49,8 +49,10 @@ if (guard.faulted())
     {
         // Mesh, body state and function objects, then the fields as they
         // were at the start of the step over those of the failed one
-        runTime.writeNow();
+        timeWriteMark mark(runTime);
+        const bool written = mark.write(runTime, true);
         stepStart.write();
+        mark.complete(written);
     }
     lastGood.regIOobject::write();
 

@@ -17,6 +17,7 @@ License
 #include "noneFriction.H"
 #include "nonePPressure.H"
 #include "noneFluidViscosity.H"
+#include "acceptedKeywords.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -56,6 +57,27 @@ Foam::sediment::granularRheology::granularRheology
             new fluidViscosityModels::none(dict, phasea, phaseb)
         );
     }
+
+    wordList used({"granularRheology"});
+    if (on_)
+    {
+        used.append
+        (
+            wordList
+            ({
+                "FrictionModel", "PPressureModel", "FluidViscosityModel",
+                "granularDilatancy"
+            })
+        );
+        if (dilatancy_)
+        {
+            used.append("relaxPa");
+        }
+        used.append(friction_->keywords());
+        used.append(pPressure_->keywords());
+        used.append(fluidViscosity_->keywords());
+    }
+    checkKeywords(dict, used, acceptedKeywords::granularRheologyProperties);
 }
 
 

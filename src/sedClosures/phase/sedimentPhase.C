@@ -14,6 +14,7 @@ License
 
 #include "sedimentPhase.H"
 #include "sedimentChecks.H"
+#include "acceptedKeywords.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -31,6 +32,22 @@ Foam::sediment::phase::phase
     sF_(1),
     hExp_(2.65)
 {
+    requireEntry
+    (
+        transportProperties,
+        "phase" + name,
+        "a sub-dictionary { rho ...; nu ...; d ...; }"
+    );
+    if (!transportProperties.isDict("phase" + name))
+    {
+        badValue
+        (
+            transportProperties,
+            "phase" + name,
+            "(not a dictionary)",
+            "a sub-dictionary { rho ...; nu ...; d ...; }"
+        );
+    }
     const dictionary& dict = transportProperties.subDict("phase" + name);
 
     rho_.value() = readPositive(dict, "rho", dimDensity);
@@ -41,6 +58,13 @@ Foam::sediment::phase::phase
     d_.value() = readPositive(dict, "d", dimLength);
     sF_ = readPositive(dict, "sF", dimless, 1.0);
     hExp_ = readValue(dict, "hExp", dimless, 2.65);
+
+    checkKeywords
+    (
+        dict,
+        {"rho", "nu", "d", "sF", "hExp"},
+        acceptedKeywords::phase
+    );
 }
 
 

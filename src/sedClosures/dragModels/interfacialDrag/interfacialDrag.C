@@ -13,6 +13,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "interfacialDrag.H"
+#include "sedimentChecks.H"
+#include "acceptedKeywords.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -79,6 +81,17 @@ Foam::sediment::interfacialDrag::interfacialDrag
     {
         dragModelb_ = dragModel::New(dict, "dragModelb", phaseb, phasea);
     }
+
+    wordList used({"dragPhase"});
+    if (dragModela_)
+    {
+        used.append("dragModela");
+    }
+    if (dragModelb_)
+    {
+        used.append("dragModelb");
+    }
+    checkKeywords(dict, used, acceptedKeywords::interfacialProperties);
 }
 
 

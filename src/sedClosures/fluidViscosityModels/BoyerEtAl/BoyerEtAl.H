@@ -87,6 +87,11 @@ public:
 
     // Member Functions
 
+        virtual wordList keywords() const
+        {
+            return wordList({"alphaMaxG"});
+        }
+
         virtual tmp<volScalarField> nuEff(const volScalarField& alpha) const;
 };
 

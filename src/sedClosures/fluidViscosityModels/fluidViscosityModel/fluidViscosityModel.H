@@ -101,6 +101,12 @@ public:
 
     // Member Functions
 
+        //- The keywords of constant/granularRheologyProperties that the model reads
+        virtual wordList keywords() const
+        {
+            return wordList();
+        }
+
         //- False when nu^eff is the constant fluid viscosity nu_b
         virtual bool active() const
         {

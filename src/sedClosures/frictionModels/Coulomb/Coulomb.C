@@ -47,22 +47,9 @@ Foam::sediment::frictionModels::Coulomb::Coulomb
     mu2_ = mus_;
     Dsmall_.value() = readPositive(dict, "Dsmall", inv(dimTime), 1e-6);
 
-    wordList unused;
-    for (const char* key : {"mu2", "I0"})
-    {
-        if (dict.found(key))
-        {
-            unused.append(key);
-        }
-    }
-
     Info<< "    Coulomb: mu(I) of MuI with mu2 = mus = " << mus_
-        << " (constant friction coefficient), Dsmall: " << Dsmall_.value();
-    if (unused.size())
-    {
-        Info<< "; not used: " << flatOutput(unused);
-    }
-    Info<< endl;
+        << " (constant friction coefficient), Dsmall: " << Dsmall_.value()
+        << endl;
 }
 
 

@@ -85,6 +85,14 @@ public:
 
     //- Destructor
     virtual ~Coulomb() = default;
+
+
+    // Member Functions
+
+        virtual wordList keywords() const
+        {
+            return wordList({"mus", "Dsmall"});
+        }
 };
 
 

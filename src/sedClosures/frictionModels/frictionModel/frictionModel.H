@@ -143,6 +143,12 @@ public:
 
     // Member Functions
 
+        //- The keywords of constant/granularRheologyProperties that the model reads
+        virtual wordList keywords() const
+        {
+            return wordList({"mus", "mu2", "I0", "Dsmall"});
+        }
+
         //- False when the frictional stress is switched off
         virtual bool active() const
         {

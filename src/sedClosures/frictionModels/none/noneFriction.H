@@ -71,6 +71,11 @@ public:
 
     // Member Functions
 
+        virtual wordList keywords() const
+        {
+            return wordList();
+        }
+
         virtual bool active() const
         {
             return false;

@@ -92,6 +92,11 @@ public:
 
     // Member Functions
 
+        virtual wordList keywords() const
+        {
+            return wordList({"alphaMaxG", "Bphi"});
+        }
+
         virtual tmp<volScalarField> pInf
         (
             const volScalarField& alpha,

@@ -85,6 +85,11 @@ public:
 
     // Member Functions
 
+        virtual wordList keywords() const
+        {
+            return wordList({"alphaMaxG"});
+        }
+
         virtual tmp<volScalarField> pInf
         (
             const volScalarField& alpha,

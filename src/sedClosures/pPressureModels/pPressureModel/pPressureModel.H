@@ -106,6 +106,12 @@ public:
 
     // Member Functions
 
+        //- The keywords of constant/granularRheologyProperties that the model reads
+        virtual wordList keywords() const
+        {
+            return wordList();
+        }
+
         //- False when there is no shear-induced pressure
         virtual bool active() const
         {

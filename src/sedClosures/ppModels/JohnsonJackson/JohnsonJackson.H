@@ -117,6 +117,13 @@ public:
 
     // Member Functions
 
+        virtual wordList keywords() const
+        {
+            wordList keys(ppModel::keywords());
+            keys.append(wordList({"alphaMinFriction", "Fr", "eta0", "eta1"}));
+            return keys;
+        }
+
         virtual tmp<volScalarField> pff(const volScalarField& alpha) const;
 
         virtual tmp<volScalarField> pffPrime(const volScalarField& alpha) const;

@@ -107,6 +107,12 @@ public:
 
     // Member Functions
 
+        //- The keywords of constant/ppProperties that the model reads
+        virtual wordList keywords() const
+        {
+            return wordList({"alphaMax", "packingLimiter"});
+        }
+
         //- False when the contact pressure is switched off
         virtual bool active() const
         {

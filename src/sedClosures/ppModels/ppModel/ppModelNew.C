@@ -14,6 +14,8 @@ License
 
 #include "ppModel.H"
 #include "sedimentSelect.H"
+#include "sedimentChecks.H"
+#include "acceptedKeywords.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
@@ -29,13 +31,22 @@ Foam::sediment::ppModel::New(const dictionary& dict)
         {"MerckelbachKranenburg", "JohnsonJackson"}
     });
 
-    return selectConstructor
+    autoPtr<ppModel> model
     (
-        dict,
-        "ppModel",
-        *dictionaryConstructorTablePtr_,
-        sedFoamModels
-    )(dict);
+        selectConstructor
+        (
+            dict,
+            "ppModel",
+            *dictionaryConstructorTablePtr_,
+            sedFoamModels
+        )(dict)
+    );
+
+    wordList used({"ppModel"});
+    used.append(model->keywords());
+    checkKeywords(dict, used, acceptedKeywords::ppProperties);
+
+    return model;
 }
 
 
