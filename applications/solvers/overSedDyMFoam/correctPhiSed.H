@@ -75,7 +75,7 @@
         (
             fvm::laplacian(rAUf, pcorr)
          ==
-            fvc::div(alphaf*phia + (1 - alphaf)*phib)
+            fvc::div(mixtureFlux(alphaf))
         );
 
         const dictionary& solverDict =

@@ -246,14 +246,8 @@ surfaceScalarField phib
     fvc::flux(Ub)
 );
 
-// Mixture flux, Eq. 30 (relative to the mesh motion), alphaf phi.a +
-// (1 - alphaf) phi.b: one expression for the pressure equation, the start-up
-// and the mesh motion, so that the flux rebuilt from the written fields at a
-// restart is the flux of the run that wrote them to the last digit
-const auto mixtureFlux = [&](const surfaceScalarField& alphaf)
-{
-    return tmp<surfaceScalarField>(alphaf*phia + (scalar(1) - alphaf)*phib);
-};
+// Mixture flux, Eq. 30 (relative to the mesh motion)
+const phaseMixtureFlux mixtureFlux(phia, phib);
 
 surfaceScalarField phi
 (
@@ -469,38 +463,19 @@ if (!sedimentPresent)
 // Least-squares reconstruction of cell vectors from face fluxes
 fluxReconstructor reconstructFlux(mesh);
 
-// Face forces per unit mass of the sediment: buoyancy-reduced gravity
-// (Eq. 3 with the hydrostatic part of p removed) and the particle-pressure
-// gradient per unit alpha.  The pressure gradient is added by the callers.
-// Where the sediment velocity is fixed (walls) the wall takes these forces:
-// zero there, so that they do not enter the wall flux of phiHbyA and make
-// fixedFluxPressure put a spurious pore-pressure gradient at a wall under
-// a bed at rest.  Their cell values are reconstructed from these faces
-// (reconstructFlux), as interFoam does, so that forces balanced on the faces
-// stay balanced in the cells.  The pore-pressure gradient of the cell
-// velocities is the cell (Gauss) gradient, as in pimpleFoam: the
-// reconstruction of snGrad(p) from the faces is biased on non-orthogonal
-// cells with a limited correction (the overset cube O-grid: a suspension
-// with alpha -> 0 fell 6 % faster there than the pure fluid of the
-// fluid-only path).
-const auto sedimentForceFlux = [&]()
-{
-    tmp<surfaceScalarField> tflux((1 - rhob/rhoa)*(g & mesh.Sf()));
-    if (contactPressure->active() || shearPressure.active())
-    {
-        tflux.ref() -=
-            fvc::snGrad(pS)*mesh.magSf()
-           /(rhoa*max(fvc::interpolate(alpha), alphaSmall));
-    }
-    forAll(Ua.boundaryField(), patchi)
-    {
-        if (Ua.boundaryField()[patchi].fixesValue())
-        {
-            tflux.ref().boundaryFieldRef()[patchi] = Zero;
-        }
-    }
-    return tflux;
-};
+// Face forces per unit mass of the sediment: buoyancy-reduced gravity and
+// the particle-pressure gradient (the callers add the pressure gradient)
+const sedimentFaceForce sedimentForceFlux
+(
+    alpha,
+    pS,
+    Ua,
+    rhoa,
+    rhob,
+    g,
+    contactPressure->active() || shearPressure.active(),
+    alphaSmall
+);
 
 // Checks that stop a failing run cleanly (solutionGuard.H)
 solutionGuard guard(mesh, runTime.controlDict());

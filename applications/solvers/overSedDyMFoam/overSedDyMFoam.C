@@ -66,6 +66,8 @@ Description
 #include "forcesSed.H"
 #include "lastGoodState.H"
 #include "timeWriteMark.H"
+#include "phaseMixtureFlux.H"
+#include "sedimentFaceForce.H"
 #include "sixDoFRigidBodyMotionSedSolver.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

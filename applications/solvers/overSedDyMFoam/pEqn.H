@@ -229,8 +229,7 @@
         phib = phiHbyA0b() - Dpb()*snGradpMagSf;
 
         // Cell velocities: the sediment face forces reconstructed to the
-        // cells and the cell pressure gradient (see sedimentForceFlux in
-        // createFields.H)
+        // cells and the cell pressure gradient (sedimentFaceForce.H)
         const volVectorField gradp(fvc::grad(p_rbgh));
         const volVectorField Uastar
         (
