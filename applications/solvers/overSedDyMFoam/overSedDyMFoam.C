@@ -68,6 +68,7 @@ Description
 #include "timeWriteMark.H"
 #include "phaseMixtureFlux.H"
 #include "sedimentFaceForce.H"
+#include "sedimentPressureCorrection.H"
 #include "sixDoFRigidBodyMotionSedSolver.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

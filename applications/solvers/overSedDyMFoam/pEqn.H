@@ -51,101 +51,37 @@
         phiHbyAb += ddtCorrFlux(rAUbf, Ub, phib, Ubf);
     }
 
-    // Sediment phase
-    autoPtr<volScalarField> rAUa;
-    autoPtr<volVectorField> HbyAa;
-    autoPtr<surfaceScalarField> rAUaf;
-    autoPtr<surfaceScalarField> phiForcea;
-
     surfaceScalarField phiHbyA("phiHbyA", phiHbyAb);
     surfaceScalarField Dp("Dp", rAUbf/rhob);
 
-    // Coefficients of the partial elimination (sediment only)
-    autoPtr<volScalarField> couplea, coupleb;
-    autoPtr<surfaceScalarField> phiHbyA0a, phiHbyA0b, Dpa, Dpb, rDenomf;
-
+    // Sediment phase: its predicted flux and the partial elimination
+    autoPtr<sedimentPressureCorrection> sediment;
     if (sedimentPresent)
     {
-        fvVectorMatrix& UaEqn = tUaEqn.ref();
-
-        rAUa.reset(new volScalarField("rAU.a", 1/UaEqn.A()));
-        if (overset)
-        {
-            mesh.interpolate(rAUa());
-        }
-        rAUaf.reset
+        sediment.reset
         (
-            new surfaceScalarField("rAUf.a", fvc::interpolate(rAUa()))
-        );
-
-        HbyAa.reset(new volVectorField("HbyA.a", Ua));
-        HbyAa() = constrainHbyA(rAUa()*UaEqn.H(), Ua, p_rbgh);
-        if (overset && massFluxInterpolation)
-        {
-            fringeInterpolation.correct(HbyAa());
-        }
-
-        // Buoyancy-reduced gravity (Eq. 3 with the hydrostatic part of p
-        // removed) and the particle-pressure gradient per unit alpha
-        phiForcea.reset
-        (
-            new surfaceScalarField("phiForce.a", rAUaf()*sedimentForceFlux())
+            new sedimentPressureCorrection
+            (
+                tUaEqn(), Ua, p_rbgh, alpha, beta, K, rhoa, rhob, rAUb,
+                sedimentForceFlux(), overset,
+                overset && massFluxInterpolation ? &fringeInterpolation : nullptr
+            )
         );
 
         surfaceScalarField phiHbyAa
         (
             "phiHbyA.a",
-            fvc::flux(HbyAa()) + phiForcea()
+            fvc::flux(sediment->HbyAa()) + sediment->phiForcea()
         );
         if (ddtCorr)
         {
-            phiHbyAa += ddtCorrFlux(rAUaf(), Ua, phia, Uaf);
+            phiHbyAa += ddtCorrFlux(sediment->rAUaf(), Ua, phia, Uaf);
         }
 
-        // Explicit drag coupling c_a = rAU_a beta K/rho_a, c_b likewise
-        couplea.reset(new volScalarField("couple.a", rAUa()*beta*K/rhoa));
-        coupleb.reset(new volScalarField("couple.b", rAUb*alpha*K/rhob));
+        sediment->eliminate(phiHbyAa, phiHbyAb, rAUbf, rhoa, rhob);
 
-        // On boundaries the flux of each phase is its own (a wall moves both
-        // phases with it): no coupling there
-        surfaceScalarField ca(fvc::interpolate(couplea()));
-        surfaceScalarField cb(fvc::interpolate(coupleb()));
-        forAll(mesh.boundary(), patchi)
-        {
-            if (!mesh.boundary()[patchi].coupled())
-            {
-                ca.boundaryFieldRef()[patchi] = Zero;
-                cb.boundaryFieldRef()[patchi] = Zero;
-            }
-        }
-
-        rDenomf.reset(new surfaceScalarField("rDenomf", 1/(1 - ca*cb)));
-
-        phiHbyA0a.reset
-        (
-            new surfaceScalarField(rDenomf()*(phiHbyAa + ca*phiHbyAb))
-        );
-        phiHbyA0b.reset
-        (
-            new surfaceScalarField(rDenomf()*(phiHbyAb + cb*phiHbyAa))
-        );
-        Dpa.reset
-        (
-            new surfaceScalarField
-            (
-                rDenomf()*(rAUaf()/rhoa + ca*rAUbf/rhob)
-            )
-        );
-        Dpb.reset
-        (
-            new surfaceScalarField
-            (
-                rDenomf()*(rAUbf/rhob + cb*rAUaf()/rhoa)
-            )
-        );
-
-        phiHbyA = alphaf*phiHbyA0a() + betaf*phiHbyA0b();
-        Dp = alphaf*Dpa() + betaf*Dpb();
+        phiHbyA = sediment->phiHbyA(alphaf, betaf);
+        Dp = sediment->Dp(alphaf, betaf);
     }
 
     // Adjustments of the mixture flux, relative to the mesh motion:
@@ -175,10 +111,9 @@
 
         const surfaceScalarField dPhiHbyA(phiHbyA - phiHbyAUnadjusted);
         phiHbyAb += dPhiHbyA;
-        if (sedimentPresent)
+        if (sediment)
         {
-            phiHbyA0a() += dPhiHbyA;
-            phiHbyA0b() += dPhiHbyA;
+            sediment->adjust(dPhiHbyA);
         }
     }
 
@@ -223,25 +158,13 @@
     p_rbgh.relax();
 
     // Phase fluxes and velocities
-    if (sedimentPresent)
+    if (sediment)
     {
-        phia = phiHbyA0a() - Dpa()*snGradpMagSf;
-        phib = phiHbyA0b() - Dpb()*snGradpMagSf;
-
-        // Cell velocities: the sediment face forces reconstructed to the
-        // cells and the cell pressure gradient (sedimentFaceForce.H)
-        const volVectorField gradp(fvc::grad(p_rbgh));
-        const volVectorField Uastar
+        sediment->correctFluxes(snGradpMagSf, phia, phib);
+        sediment->correctVelocities
         (
-            HbyAa()
-          + rAUa()*(reconstructFlux(phiForcea()/rAUaf()) - gradp/rhoa)
+            fvc::grad(p_rbgh), HbyAb, rAUb, rhoa, rhob, reconstructFlux, Ua, Ub
         );
-        const volVectorField Ubstar(HbyAb - rAUb*gradp/rhob);
-
-        const volScalarField rDenom(1/(1 - couplea()*coupleb()));
-
-        Ua = rDenom*(Uastar + couplea()*Ubstar);
-        Ub = rDenom*(Ubstar + coupleb()*Uastar);
 
         #include "setWallFluxes.H"
         phi = mixtureFlux(alphaf);
