@@ -19,6 +19,10 @@ License
 #include "FlatOutput.H"
 #include "ITstream.H"
 #include "SubList.H"
+#include <fstream>
+#include <cctype>
+#include <cfloat>
+#include <cmath>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -412,6 +416,101 @@ Foam::label Foam::sediment::readCount
         badValue(dict, key, value, valid);
     }
     return label(value);
+}
+
+
+void Foam::sediment::checkDimensions
+(
+    const IOobject& io,
+    const dimensionSet& given,
+    const dimensionSet& expected
+)
+{
+    if (given != expected)
+    {
+        FatalIOError
+        (
+            FUNCTION_NAME, __FILE__, __LINE__, io.objectPath(), -1, -1
+        )
+            << "Wrong dimensions " << given << " of the field " << io.name()
+            << " (keyword 'dimensions' of " << io.objectPath() << ")" << nl
+            << "    expected: " << expected << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::sediment::checkNumberRange(const fileName& file)
+{
+    // A number m e N overflows when log10(m) + N exceeds log10 of the
+    // largest double (308.25)
+    std::ifstream is(file);
+    std::string line;
+    label lineNo = 0;
+    while (std::getline(is, line))
+    {
+        ++lineNo;
+        for (size_t i = 1; i + 1 < line.size(); ++i)
+        {
+            const char c = line[i];
+            if ((c != 'e' && c != 'E') || !std::isdigit(line[i - 1]))
+            {
+                continue;
+            }
+            size_t j = i + 1;
+            const bool negative = (line[j] == '-');
+            if (line[j] == '+' || line[j] == '-')
+            {
+                ++j;
+            }
+            if (j >= line.size() || !std::isdigit(line[j]))
+            {
+                continue;
+            }
+            long exponent = 0;
+            while
+            (
+                j < line.size() && std::isdigit(line[j]) && exponent < 100000
+            )
+            {
+                exponent = 10*exponent + (line[j] - '0');
+                ++j;
+            }
+            if (negative)
+            {
+                continue;
+            }
+
+            // The digits of the mantissa before the point
+            size_t start = i;
+            while
+            (
+                start > 0
+             && (std::isdigit(line[start - 1]) || line[start - 1] == '.')
+            )
+            {
+                --start;
+            }
+            const std::string mantissa(line, start, i - start);
+            const double digits = std::stod(mantissa);
+            if
+            (
+                digits > 0
+             && std::log10(digits) + exponent > std::log10(DBL_MAX)
+            )
+            {
+                FatalIOError
+                (
+                    FUNCTION_NAME, __FILE__, __LINE__, file, lineNo, lineNo
+                )
+                    << "Number '" << line.substr(start, j - start).c_str()
+                    << "' in " << file << " (line " << lineNo << ") is outside"
+                    << " the range of a double" << nl
+                    << "    valid: a magnitude below 1.8e308" << nl
+                    << exit(FatalIOError);
+            }
+        }
+    }
 }
 
 

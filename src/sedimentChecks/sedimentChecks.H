@@ -53,6 +53,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "dimensionSet.H"
+#include "IOobject.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -197,6 +198,20 @@ scalar readValue
     const dimensionSet& dims,
     scalar deflt
 );
+
+//- FatalIOError naming the field file of io when its dimensions are not
+//- the expected ones
+void checkDimensions
+(
+    const IOobject& io,
+    const dimensionSet& given,
+    const dimensionSet& expected
+);
+
+//- FatalIOError naming the file and line of a number in it that lies
+//- outside the range of a double (e.g. 1e400), before OpenFOAM's reader
+//- meets it (it would trap the overflow: SIGFPE)
+void checkNumberRange(const fileName& file);
 
 //- FatalIOError: value of key is not in the stated range
 void badValue

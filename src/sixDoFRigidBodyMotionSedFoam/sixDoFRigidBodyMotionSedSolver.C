@@ -495,6 +495,36 @@ void Foam::sixDoFRigidBodyMotionSedSolver::checkKeywords
         "a sub-dictionary { type Newmark; } (Newmark, symplectic or"
         " CrankNicolson)"
     );
+
+    // The directions of the constraints and restraints (line, plane, axis,
+    // angular springs): OpenFOAM's own check of a zero one aborts
+    for (const word group : {"constraints", "restraints"})
+    {
+        for (const entry& e : coeffs.subOrEmptyDict(group))
+        {
+            if (!e.isDict())
+            {
+                continue;
+            }
+            for (const word key : {"direction", "normal", "axis"})
+            {
+                if
+                (
+                    e.dict().found(key)
+                 && mag(e.dict().get<vector>(key)) < VSMALL
+                )
+                {
+                    sediment::badValue
+                    (
+                        e.dict(),
+                        key,
+                        "(0 0 0)",
+                        "a non-zero vector"
+                    );
+                }
+            }
+        }
+    }
 }
 
 

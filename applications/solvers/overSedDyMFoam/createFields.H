@@ -119,6 +119,7 @@ volScalarField alpha
     ),
     mesh
 );
+sediment::checkDimensions(alpha, alpha.dimensions(), dimless);
 #include "checkAlpha.H"
 
 // Is there sediment anywhere, now or through a boundary?  Without it the
@@ -189,6 +190,7 @@ volVectorField Ua
     ),
     mesh
 );
+sediment::checkDimensions(Ua, Ua.dimensions(), dimVelocity);
 
 Info<< "Reading field U.b\n" << endl;
 volVectorField Ub
@@ -203,6 +205,7 @@ volVectorField Ub
     ),
     mesh
 );
+sediment::checkDimensions(Ub, Ub.dimensions(), dimVelocity);
 
 Info<< "Reading field p_rbgh\n" << endl;
 volScalarField p_rbgh
@@ -217,6 +220,7 @@ volScalarField p_rbgh
     ),
     mesh
 );
+sediment::checkDimensions(p_rbgh, p_rbgh.dimensions(), dimPressure);
 
 // Phase volumetric fluxes, held relative to the mesh motion between the
 // pressure corrections (as the mixture flux of pimpleFoam)
@@ -353,6 +357,7 @@ volScalarField pa
     dimensionedScalar(dimPressure, Zero),
     zeroGradientFvPatchScalarField::typeName
 );
+sediment::checkDimensions(pa, pa.dimensions(), dimPressure);
 
 // Total particle pressure p^s = p_c^s + p_s^s (Eq. 8)
 volScalarField pS

@@ -92,6 +92,20 @@ int main(int argc, char *argv[])
     // before its files are read
     timeWriteMark::checkStart(runTime);
 
+    // A number beyond the range of a double in the files of the start time
+    // or of constant/ would trap in OpenFOAM's reader (SIGFPE)
+    for
+    (
+        const fileName& dir
+      : {runTime.timePath(), runTime.globalPath()/runTime.constant()}
+    )
+    {
+        for (const fileName& file : readDir(dir, fileName::FILE))
+        {
+            sediment::checkNumberRange(dir/file);
+        }
+    }
+
     #include "createDynamicFvMesh.H"
 
     pimpleControl pimple(mesh);
