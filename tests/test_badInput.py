@@ -547,6 +547,45 @@ def test_every_keyword_misspelt(templates, tmp_path, template, rel, sub):
     assert not failed, "\n\n".join(f"{k}: {m}" for k, m in failed.items())
 
 
+def numeric_value(case, rel, path):
+    """The value of the entry path of rel when it is one number, else None."""
+    out = run(f"foamDictionary {rel} -entry {path} -value", case,
+              check=False).stdout.split()
+    if len(out) != 1:
+        return None
+    try:
+        return float(out[0])
+    except ValueError:
+        return None
+
+
+@pytest.mark.parametrize("template,rel,sub", KEYED_DICTIONARIES,
+                         ids=[f"{t}:{r.split('/')[-1]}" + (f":{s}" if s else "")
+                              for t, r, s in KEYED_DICTIONARIES])
+def test_every_number_out_of_range(templates, tmp_path, template, rel, sub):
+    """Each numeric keyword of the dictionary set, in turn, to -1 (outside
+    the range of every one of them: densities, viscosities, diameters,
+    fractions, coefficients, distances, factors) is refused before the
+    first step with a message that names the keyword and its valid range."""
+    keys = keywords(templates[template], rel, sub)
+    numeric = [k for k in keys
+               if numeric_value(templates[template], rel,
+                                f"{sub}/{k}" if sub else k) is not None]
+    failed = {}
+    for key in numeric:
+        case = copy(templates[template], tmp_path / key)
+        path = f"{sub}/{key}" if sub else key
+        run(f"foamDictionary {rel} -entry {path} -set -1", case)
+        try:
+            fatal = check_refused(case, key, [rel.split("/")[-1], f"'{key}'"])
+            assert "valid" in fatal, fatal
+        except AssertionError as err:
+            failed[key] = str(err)[-600:]
+        shutil.rmtree(case)
+    print(f"{len(numeric)} numeric keywords: {numeric}")
+    assert not failed, "\n\n".join(f"{k}: {m}" for k, m in failed.items())
+
+
 # Overset mesh without zoneID -----------------------------------------------
 
 # The 6-DoF body of the falling sphere on the overset mesh of

@@ -587,6 +587,15 @@ bool Foam::functionObjects::forcesSed::read(const dictionary& dict)
 
     checkKeywords(dict);
 
+    // The function object's intervals (OpenFOAM's controls accept any)
+    for (const word key : {"writeInterval", "executeInterval"})
+    {
+        if (dict.found(key))
+        {
+            sediment::readPositive(dict, key);
+        }
+    }
+
     readPatches(dict);
 
     readCoordinateSystem(dict);

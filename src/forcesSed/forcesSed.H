@@ -159,7 +159,7 @@ Usage
         writeSurfaceStress | Per-face particle stress at write times | no | no
     \endtable
 
-    The usual function-object controls (writeControl, writeInterval,
+    The usual function-object controls (writeControl, writeInterval > 0,
     executeControl, ...) apply: the forces are computed in execute() and
     one row per write() is appended to the files.
 

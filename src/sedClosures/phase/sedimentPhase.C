@@ -57,7 +57,7 @@ Foam::sediment::phase::phase
       : readPositive(dict, "nu", dimViscosity);
     d_.value() = readPositive(dict, "d", dimLength);
     sF_ = readPositive(dict, "sF", dimless, 1.0);
-    hExp_ = readValue(dict, "hExp", dimless, 2.65);
+    hExp_ = readNonNegative(dict, "hExp", dimless, 2.65);
 
     checkKeywords
     (

@@ -36,7 +36,7 @@ Usage
         nu       | Kinematic viscosity [m2/s], >= 0 (phase a), > 0 (phase b) | yes |
         d        | Diameter [m], > 0                    | yes      |
         sF       | Shape factor, > 0                    | no       | 1
-        hExp     | Hindrance exponent                   | no       | 2.65
+        hExp     | Hindrance exponent, >= 0             | no       | 2.65
     \endtable
 
 SourceFiles
