@@ -20,10 +20,10 @@ Description
 \*---------------------------------------------------------------------------*/
 
 // The linear solvers of the fields solved (with their Final variants):
-// symmetric matrices for the pressure equations, asymmetric for the
-// others; an entry for another field is not checked
+// symmetric matrices for the pressure equations (p_rbgh's asymmetric on an
+// overset mesh), asymmetric for the others; an entry for another field is
+// not checked
 {
-    const wordList symmetricFields({p_rbgh.name(), "pcorr"});
     wordList asymmetricFields({Ub.name()});
     if (sedimentPresent)
     {
@@ -50,7 +50,13 @@ Description
         {
             continue;
         }
-        if (matches(e.keyword(), symmetricFields))
+        // On an overset mesh the interpolation stencils make the pressure
+        // matrix asymmetric too (not pcorr's: it leaves the fringe out)
+        if (matches(e.keyword(), wordList({p_rbgh.name()})))
+        {
+            sediment::checkLinearSolver(e.dict(), !overset);
+        }
+        if (matches(e.keyword(), wordList({"pcorr"})))
         {
             sediment::checkLinearSolver(e.dict(), true);
         }
