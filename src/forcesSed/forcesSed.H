@@ -159,6 +159,13 @@ Usage
         writeSurfaceStress | Per-face particle stress at write times | no | no
     \endtable
 
+    A keyword that is neither in the table nor a function-object control
+    is a FatalIOError with the nearest valid one; the keywords of
+    OpenFOAM's forces and of sedFoam's forcesSed without a meaning here
+    (rho, rhoInf, pRef, porosity, directForceDensity, fD, binData,
+    writeFields, U, p_hyd, p_rbgh, alpha.a) are listed in the log as
+    ignored.
+
     The usual function-object controls (writeControl, writeInterval > 0,
     executeControl, ...) apply: the forces are computed in execute() and
     one row per write() is appended to the files.

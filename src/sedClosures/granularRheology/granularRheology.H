@@ -23,6 +23,11 @@ Description
     towards p_inf^s by the transport equation Eq. 12 with K2 = relaxPa;
     otherwise pa = p_inf^s.
 
+    The dictionary is strict: a keyword that neither the selected models
+    (their keywords()) nor acceptedKeywords::granularRheologyProperties
+    know is a FatalIOError with the nearest valid one; the accepted ones
+    that the selected models do not read are listed once in the log.
+
 Usage
     \verbatim
     granularRheology    on;

@@ -16,7 +16,9 @@ Class
 Description
     Material properties of one phase of the two-phase sediment model, read
     from the sub-dictionary \c phasea (sediment) or \c phaseb (fluid) of
-    constant/transportProperties.
+    constant/transportProperties.  An unknown keyword is a FatalIOError
+    with the nearest valid one; sedFoam's d_l, aE and bE are accepted and
+    listed in the log as ignored.
 
 Usage
     \verbatim

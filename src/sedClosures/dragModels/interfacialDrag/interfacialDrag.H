@@ -15,7 +15,9 @@ Class
 
 Description
     The drag between the sediment (a) and the fluid (b), read from
-    constant/interfacialProperties.
+    constant/interfacialProperties.  An unknown keyword is a FatalIOError
+    with the nearest valid one; the drag model of a phase that dragPhase
+    does not use is listed in the log as ignored.
 
     dragModela describes grains of phase a dispersed in b, dragModelb
     droplets of b dispersed in a; dragPhase chooses which one is used:

@@ -19,6 +19,10 @@ Description
     its derivative dp_c/dalpha, which the solver uses for the implicit
     treatment of the particle-pressure flux in the alpha equation.
 
+    The dictionary is strict (New checks it): a keyword that neither the
+    model selected (keywords()) nor acceptedKeywords::ppProperties know is
+    a FatalIOError with the nearest valid one.
+
     The keys common to every model are the packing limit alphaMax
     (alpha_rcp), which bounds the volume fraction in the solver, and the
     switch packingLimiter.
