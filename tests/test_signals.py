@@ -175,3 +175,58 @@ def test_restart_at_a_fixed_time_is_exact(column, reference, tmp_path, stop):
         assert np.array_equal(result, expected), (
             name, np.max(np.abs(result - expected)))
 
+
+
+DECOMPOSE = """FoamFile { version 2.0; format ascii; class dictionary;
+           object decomposeParDict; }
+numberOfSubdomains 2;
+method simple;
+coeffs { n (1 1 2); }
+"""
+
+
+def test_ranks_of_a_parallel_run_write_and_stop(column, reference, tmp_path):
+    """mpirun -np 2: SIGTERM sent to the ranks themselves (the children of
+    mpirun, as README "Stopping a run" says; a SIGTERM to mpirun does not
+    reach their handlers) makes both write the same current time, complete
+    (no writeInProgress mark), and stop; a restart from it on 2 ranks ends at
+    the end time, within 1e-8 of the uninterrupted serial run."""
+    case = copy(column, tmp_path / "case")
+    controls(case, 12)
+    (case / "system" / "decomposeParDict").write_text(DECOMPOSE)
+    run("decomposePar", case, log="log.decomposePar")
+    log = case / "log.overSedDyMFoam"
+    with open(log, "w") as out:
+        proc = subprocess.Popen(["mpirun", "-np", "2", "overSedDyMFoam",
+                                 "-parallel"], cwd=case, env=foam_env(),
+                                stdout=out, stderr=subprocess.STDOUT)
+        try:
+            deadline = time.time() + 120
+            while steps_done(log) < STEPS_BEFORE_SIGNAL:
+                assert proc.poll() is None, "the run ended before the signal"
+                assert time.time() < deadline, "the run does not progress"
+                time.sleep(0.05)
+            subprocess.run(["pkill", "-TERM", "-P", str(proc.pid)], check=True)
+            proc.wait(timeout=60)
+        finally:
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
+    text = log.read_text()
+    stopped = re.search(r"Stopped by signal 15 at time (\S+) \(written\)", text)
+    assert stopped, text[-3000:]
+    t = stopped.group(1)
+    for rank in ("processor0", "processor1"):
+        assert time_dirs(case / rank) == [t], (rank, time_dirs(case / rank))
+        assert not (case / rank / t / "writeInProgress").exists()
+        assert (case / rank / t / "uniform" / "time").is_file()
+    set_controls(case, startFrom="latestTime")
+    run("mpirun -np 2 overSedDyMFoam -parallel", case, log="log.restart",
+        timeout=300)
+    run("reconstructPar -latestTime", case, log="log.reconstructPar")
+    assert time_dirs(case)[-1] == "1"
+    for name in FIELDS:
+        a = read_internal(case / "1" / name, NCELLS)
+        b = read_internal(reference / "1" / name, NCELLS)
+        scale = np.max(np.abs(b)) or 1
+        assert np.max(np.abs(a - b)) / scale < 1e-8, name
