@@ -17,12 +17,12 @@ The unmodified templates run to their end and write every step
 (test_template_runs), so that the 'no new time directory' check can fail.
 """
 
+import shlex
 import shutil
-import subprocess
 
 import pytest
 
-from conftest import foam_env, run
+from conftest import run
 from smallCases import (OVERSET_TUTORIAL, SPHERE_TUTORIAL, build_templates,
                         copy, time_dirs)
 
@@ -514,11 +514,8 @@ def rename(case, rel, sub, key, new):
     newpath = f"{sub}/{new}" if sub else new
     value = run(f"foamDictionary {rel} -entry {path} -value", case).stdout
     run(f"foamDictionary {rel} -entry {path} -remove", case)
-    proc = subprocess.run(["foamDictionary", rel, "-entry", newpath, "-add",
-                           value.strip()], cwd=case, env=foam_env(),
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                          text=True, check=True)
-    return proc
+    run(f"foamDictionary {rel} -entry {newpath} -add "
+        f"{shlex.quote(value.strip())}", case)
 
 
 @pytest.mark.parametrize("template,rel,sub", KEYED_DICTIONARIES,

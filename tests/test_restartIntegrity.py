@@ -42,10 +42,11 @@ def written(tmp_path_factory):
     return case
 
 
-def snapshot(case):
-    """Every file of the time directories, as bytes."""
+def snapshot(case, times=None):
+    """Every file of the time directories (default: all), as bytes."""
+    times = ["0"] + time_dirs(case) if times is None else times
     return {p.relative_to(case): p.read_bytes()
-            for t in ["0"] + time_dirs(case)
+            for t in times
             for p in sorted((case / t).rglob("*")) if p.is_file()}
 
 
@@ -155,7 +156,7 @@ def test_full_disk(written, tmp_path):
         assert f"Writing time {incomplete}" in fatal
         for t in done[:-1]:
             assert not (case / t / MARK).exists()
-            assert snapshot_time(case, t) == snapshot_time(written, t)
+            assert snapshot(case, [t]) == snapshot(written, [t])
         # restart: refused while the incomplete time is there
         set_controls(case, startFrom="latestTime")
         proc = run("overSedDyMFoam", case, check=False, timeout=120)
@@ -168,11 +169,6 @@ def test_full_disk(written, tmp_path):
     freed = tmp_path / "freed"
     run("overSedDyMFoam", freed, log="log.restart", timeout=120)
     assert time_dirs(freed) == TIMES
-
-
-def snapshot_time(case, t):
-    return {p.relative_to(case / t): p.read_bytes()
-            for p in sorted((case / t).rglob("*")) if p.is_file()}
 
 
 def test_restart_is_exact_with_adjustable_steps(tmp_path):

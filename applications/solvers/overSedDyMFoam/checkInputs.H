@@ -85,21 +85,6 @@ Description
     sediment::readCount(pimple.dict(), "nCorrectors", 1, 1);
     sediment::readCount(pimple.dict(), "nNonOrthogonalCorrectors", 0, 0);
 
-    // Every function object names its type (OpenFOAM's own reader would
-    // not name a misspelt keyword)
-    for (const entry& e : controlDict.subOrEmptyDict("functions"))
-    {
-        if (e.isDict())
-        {
-            sediment::requireEntry
-            (
-                e.dict(),
-                "type",
-                "the type of the function object, e.g. forcesSed"
-            );
-        }
-    }
-
     // The terms of system/fvSchemes for the options of the case
     {
         schemeTerms::caseOptions options;
@@ -121,15 +106,24 @@ Description
          && pimple.dict().lookupOrDefault("correctPhi", mesh.dynamic());
         options.ddtCorr = pimple.dict().lookupOrDefault("ddtCorr", true);
 
-        // The body's forcesSed, or one of the function objects
+        // The body's forcesSed, or one of the function objects; each names
+        // its type (OpenFOAM's own reader would not name a misspelt keyword)
         options.bodyForces = !bodyMotions.empty();
-        const dictionary& functions = controlDict.subOrEmptyDict("functions");
-        for (const entry& e : functions)
+        for (const entry& e : controlDict.subOrEmptyDict("functions"))
         {
+            if (!e.isDict())
+            {
+                continue;
+            }
+            sediment::requireEntry
+            (
+                e.dict(),
+                "type",
+                "the type of the function object, e.g. forcesSed"
+            );
             if
             (
-                e.isDict()
-             && e.dict().lookupOrDefault<word>("type", "")
+                e.dict().get<word>("type")
              == functionObjects::forcesSed::typeName
             )
             {
