@@ -53,6 +53,12 @@ Two short runs:
   (K = C = 0: the explicit update oscillates against the packing) or
   without its convergence in the outer correctors (one body update per
   step: the mean rise velocity 15 % low at maxCo 0.2).
+- NoSlip freed with the outer correctors ended by the body's convergence
+  (PIMPLE bodyCouplingControl, Allrun -converged, maxDeltaT 1 s): each step
+  ends one corrector after the first two consecutive coupling residuals
+  within tolerance, or at the maximum of 20; the rise after the release at
+  maxCo 0.5 within 3 % of maxCo 0.1, where the fixed 3 correctors are more
+  than 10 % off.
 - with a free rigid lid on top (-top lid, the DEM's glued top layer; 20 d
   channel, NoSlip, 0.3 s): the lid moves as one body between rest and u0
   and the grains exert no net force on it.
@@ -139,10 +145,29 @@ def free_fine(flow, tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def free_noslip(tmp_path_factory):
-    root = tmp_path_factory.mktemp("cylinder")
-    flow = allrun(root / "flowNoSlip", "-cylinderBC NoSlip", "-endTime 0.6")
-    return allrun_free(flow, root / "freeNoSlip", "NoSlip")
+def flow_noslip(tmp_path_factory):
+    return allrun(tmp_path_factory.mktemp("cylinder") / "flowNoSlip",
+                  "-cylinderBC NoSlip", "-endTime 0.6")
+
+
+@pytest.fixture(scope="module")
+def free_noslip(flow_noslip):
+    return allrun_free(flow_noslip, flow_noslip.parent / "freeNoSlip",
+                       "NoSlip")
+
+
+@pytest.fixture(scope="module")
+def noslip_large_steps(flow_noslip):
+    """NoSlip freed with maxDeltaT 1 s (the Courant number alone sets the
+    step): at maxCo 0.5 with the outer correctors ended by the body's
+    convergence (-converged: at most 20) and with the tutorial's fixed 3,
+    and at maxCo 0.1 converged as the reference."""
+    root = flow_noslip.parent
+    return {name: allrun_free(flow_noslip, root / f"noslip_{name}", "NoSlip",
+                              "-maxDeltaT 1", *options)
+            for name, options in (("converged", ("-maxCo 0.5", "-converged")),
+                                  ("fixed", ("-maxCo 0.5",)),
+                                  ("reference", ("-maxCo 0.1", "-converged")))}
 
 
 def force_rows(case):
@@ -346,6 +371,58 @@ def test_freed_cylinder_real_inertia_time_step_converged(free, free_fine):
     assert vmax < 1.2 * mean_v
     assert vmax_fine < 1.2 * mean_v_fine
     assert abs(rise / rise_fine - 1) < 0.03
+
+
+def outer_loops(case):
+    """Per time step: the number of outer correctors, the coupling residuals
+    in them, and whether the step ended on the body's convergence."""
+    text = (case / "log.overSedDyMFoam").read_text()
+    steps = []
+    for step in text.split("\nTime = ")[1:]:
+        steps.append((len(re.findall(r"^PIMPLE: iteration", step, re.M)),
+                      [float(r) for r in re.findall(
+                          r"^Implicit coupling cylinder: outer corrector \d+,"
+                          r" residual (\S+)", step, re.M)],
+                      "PIMPLE: bodies converged" in step))
+    return steps
+
+
+def check_outer_loops(case, tolerance=1e-3, maximum=20):
+    """Every step ends one corrector after the first pair of consecutive
+    coupling residuals within tolerance, or at the maximum; the number of
+    steps that ended on the convergence and the mean correctors per step."""
+    steps = outer_loops(case)
+    assert steps and all(n == maximum for n, _, converged in steps
+                         if not converged)
+    ended = [residuals for n, residuals, converged in steps if converged]
+    for residuals in ended:
+        assert max(residuals[-3:-1]) <= tolerance
+        assert all(max(pair) > tolerance
+                   for pair in zip(residuals[:-3], residuals[1:-2]))
+    return len(ended), len(steps), np.mean([n for n, _, _ in steps])
+
+
+def test_outer_loop_ends_on_the_body_convergence(noslip_large_steps):
+    """PIMPLE bodyCouplingControl (Allrun -converged): the steps end once
+    the body's last two coupling residuals are within its tolerance (1e-3),
+    at most after 20 correctors.  The rise after the release transient at
+    maxCo 0.5 is then within 3 % of maxCo 0.1 (time-step convergence of the
+    converged coupling), where the tutorial's fixed 3 correctors leave the
+    coupling unconverged and the rise more than 10 % off (measured: +26 %;
+    still +6 % at maxCo 0.05)."""
+    counts = {name: check_outer_loops(noslip_large_steps[name])
+              for name in ("converged", "reference")}
+    rise = {name: rise_after_release(case)[0]
+            for name, case in noslip_large_steps.items()}
+    print("; ".join(f"{name}: {ended} of {n} steps converged, mean {mean:.1f} "
+                    f"correctors" for name, (ended, n, mean) in counts.items())
+          + "; rise after 0.05 s: "
+          + ", ".join(f"{name} {value:+.4f} d" for name, value in rise.items()))
+    assert counts["converged"][0] > 0
+    ended, n, mean = counts["reference"]
+    assert ended > n // 4 and mean < 20
+    assert abs(rise["converged"] / rise["reference"] - 1) < 0.03
+    assert abs(rise["fixed"] / rise["reference"] - 1) > 0.1
 
 
 def restart_at(free, case, keep_coupling_state=True):

@@ -177,6 +177,7 @@ Foam::implicitBodyCoupling::implicitBodyCoupling
     ),
     iteration_(0),
     residual_(0),
+    previousResidual_(0),
     nNotConverged_(0)
 {
     read(coeffs);
@@ -273,6 +274,7 @@ Foam::vector Foam::implicitBodyCoupling::coupledForce
         const vector residualForce(P & (F - mass*aStar));
         const scalar forceScale =
             mag(g) > VSMALL ? mass*mag(g) : max(mag(F), VSMALL);
+        previousResidual_ = iteration_ > 2 ? residual_ : 0;
         residual_ = mag(residualForce)/forceScale;
 
         a = P & (aStar + residualForce/(mass + effectiveMass));

@@ -74,7 +74,9 @@ Description
     |F(a*) - m a*| along the free directions relative to the body's weight
     m |g| (|F| where g = 0), logged at every outer corrector after the
     first; steps that end above the tolerance are warned about (the first
-    and every hundredth).  Rotations are updated as by OpenFOAM
+    and every hundredth).  With PIMPLE bodyCouplingControl yes (fvSolution)
+    the solver ends the outer correctors of a step once the residuals of
+    the last two updates are within the tolerance (converged()).  Rotations are updated as by OpenFOAM
     (explicitly).
 
 Usage
@@ -96,7 +98,7 @@ Usage
         stiffness | K = -dF/dx of the medium [N/m], >= 0, finite     | no       | 0
         damping   | C = -dF/dv of the medium [N s/m], >= 0, finite   | no       | 0
         relaxationTime | tau of the medium's elastic response [s], > 0 | no    | infinite (elastic)
-        tolerance | Force residual of the body relative to its weight, in (0, 1) | no | 1e-3
+        tolerance | Force residual of the body relative to its weight at convergence (warnings; the end of the outer correctors with PIMPLE bodyCouplingControl yes), in (0, 1) | no | 1e-3
     \endtable
     Without the dictionary and with addedMassCoefficient 0 the update is
     OpenFOAM's explicit one, m a = F (the pure-fluid tutorials).  The
@@ -175,6 +177,10 @@ private:
         //- Relative residual of the last call
         scalar residual_;
 
+        //- Relative residual of the call before (0 before the third call
+        //- of a time step)
+        scalar previousResidual_;
+
         //- Time steps that ended with a residual above tolerance
         label nNotConverged_;
 
@@ -216,6 +222,39 @@ public:
         bool active() const
         {
             return active_;
+        }
+
+        //- Calls within the current time step (one per body update)
+        label iteration() const
+        {
+            return iteration_;
+        }
+
+        //- Relative force residual of the last update that has one (the
+        //- second and later updates of a time step)
+        scalar residual() const
+        {
+            return residual_;
+        }
+
+        //- Residual at convergence
+        scalar tolerance() const
+        {
+            return tolerance_;
+        }
+
+        //- The body has converged within the time step: the residuals of
+        //- its last two updates within tolerance.  One is not enough: the
+        //- residual of the sub-iterations alternates (measured on the
+        //- freed cylinder: 1.4e-2, 2.9e-4, 1.1e-2), and a single small
+        //- value can be a crossing
+        bool converged() const
+        {
+            return
+                active_
+             && iteration_ > 2
+             && residual_ <= tolerance_
+             && previousResidual_ <= tolerance_;
         }
 
         //- The force to hand to sixDoFRigidBodyMotion::update so that the

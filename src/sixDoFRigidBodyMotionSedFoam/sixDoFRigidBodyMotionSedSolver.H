@@ -373,6 +373,12 @@ public:
             return motion_;
         }
 
+        //- The implicit coupling of the translation with the medium
+        const implicitBodyCoupling& coupling() const
+        {
+            return coupling_;
+        }
+
         //- The body's patches (names, regular expressions or groups)
         const wordRes& patches() const
         {

@@ -146,22 +146,6 @@ const bool sedimentPresent =
 // The sediment stress (Eqs. 13-16) of the sediment momentum equation
 const bool sedimentStress = friction.active() || nua.value() > 0;
 
-// The 6-DoF bodies of sixDoFRigidBodyMotionSedFoam: the motion solvers of
-// that type registered on the mesh (none on a static mesh), in name order
-UPtrList<sixDoFRigidBodyMotionSedSolver> bodyMotions;
-{
-    HashTable<sixDoFRigidBodyMotionSedSolver*> found
-    (
-        mesh.lookupClass<sixDoFRigidBodyMotionSedSolver>()
-    );
-    bodyMotions.setSize(found.size());
-    label bodyi = 0;
-    for (const word& name : found.sortedToc())
-    {
-        bodyMotions.set(bodyi++, found[name]);
-    }
-}
-
 #include "checkInputs.H"
 
 volScalarField beta

@@ -71,6 +71,7 @@ Description
 #include "sedimentFaceForce.H"
 #include "sedimentPressureCorrection.H"
 #include "sixDoFRigidBodyMotionSedSolver.H"
+#include "bodyCoupledPimpleControl.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -83,6 +84,7 @@ int main(int argc, char *argv[])
         " and granular forces."
     );
 
+    #define CREATE_CONTROL createBodyControl.H
     #include "postProcess.H"
 
     #include "addCheckCaseOptions.H"
@@ -112,7 +114,7 @@ int main(int argc, char *argv[])
 
     #include "createDynamicFvMesh.H"
 
-    pimpleControl pimple(mesh);
+    #include "createBodyControl.H"
 
     #include "createControls.H"
     #include "createFields.H"
