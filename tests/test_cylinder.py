@@ -53,6 +53,9 @@ Two short runs:
   (K = C = 0: the explicit update oscillates against the packing) or
   without its convergence in the outer correctors (one body update per
   step: the mean rise velocity 15 % low at maxCo 0.2).
+- a fresh granular run evaluates the closures of its start fields: the
+  first body update of the released cylinder carries the particle pressure
+  of the second within 1 % (zero before, a free fall in the first update).
 - NoSlip freed with the outer correctors ended by the body's convergence
   (PIMPLE bodyCouplingControl, Allrun -converged, maxDeltaT 1 s): each step
   ends one corrector after the first two consecutive coupling residuals
@@ -301,6 +304,48 @@ def test_freed_cylinder_rises_slowly(bc, request):
           f"0.05 s = {vmax:.2e} m/s")
     assert rise > 0.05
     assert vmax < 0.5 * U0
+
+
+def body_update_forces(log):
+    """The forcesSed contributions of every body update in a log written
+    with DebugSwitches { sixDoFRigidBodyMotionSed 1; }: a list of dicts
+    {contribution: (Fx, Fy, Fz)}."""
+    updates = []
+    for block in log.read_text().split("    Sum of forces\n")[1:]:
+        forces = {}
+        for line in block.split("    Sum of moments")[0].splitlines():
+            m = re.match(r"\s+(\w+)\s+: \((\S+) (\S+) (\S+)\)", line)
+            if m:
+                forces[m.group(1)] = tuple(float(v) for v in m.groups()[1:])
+        updates.append(forces)
+    return updates
+
+
+def test_first_body_update_has_the_granular_forces(released, tmp_path):
+    """A fresh granular run (the released cylinder's t = 0, no closure
+    fields written) evaluates the closures of its start fields before the
+    first step: the first body update already carries the particle
+    pressure, within 1 % of the second update's (without it the pressure is
+    zero and the body falls freely in its first update; the frictional
+    stress of the packing moving as a whole at u0 is zero at t = 0)."""
+    case = tmp_path / "firstUpdate"
+    for part in ("0", "constant", "system"):
+        shutil.copytree(released["heavy"] / part, case / part)
+    set_controls(case, endTime=1e-5, deltaT=1e-5, adjustTimeStep="no")
+    with open(case / "system" / "controlDict", "a") as control:
+        control.write("\nDebugSwitches { sixDoFRigidBodyMotionSed 1; }\n")
+    run("overSedDyMFoam", case, log="log.overSedDyMFoam")
+    updates = body_update_forces(case / "log.overSedDyMFoam")
+    assert len(updates) >= 2
+    first, second = updates[0], updates[1]
+    print(f"particle pressure force of the first update "
+          f"{first['particlePressure'][1]:.4e} N, of the second "
+          f"{second['particlePressure'][1]:.4e} N")
+    assert abs(second["particlePressure"][1]) > 0
+    assert abs(first["particlePressure"][1]
+               / second["particlePressure"][1] - 1) < 0.01
+    assert "Closures evaluated from the start fields" in \
+        (case / "log.overSedDyMFoam").read_text()
 
 
 def rise_velocity(case, window):

@@ -1,5 +1,7 @@
 // Closures of the current alpha and velocities.  Terms switched off
-// ('none') are neither evaluated nor stored.
+// ('none') are neither evaluated nor stored.  The includer sets
+// solveShearPressure: the transport of pa with dilatancy (Eq. 12) is a step
+// in time, solved in the outer correctors only (not at start-up).
 {
     // Contact pressure, Eq. 9
     if (contactPressure->active())
@@ -17,7 +19,11 @@
     // Shear-induced pressure, Eqs. 10-11, relaxed by Eq. 12 with dilatancy
     if (shearPressure.active())
     {
-        if (rheology.dilatancy())
+        if (!rheology.dilatancy())
+        {
+            pa = shearPressure.pInf(alpha, magSa);
+        }
+        else if (solveShearPressure)
         {
             const volScalarField relaxRate(rheology.relaxPa()*magSa);
 
@@ -33,10 +39,6 @@
             paEqn.relax();
             guard.solved(paEqn.solve());
             pa.max(0);
-        }
-        else
-        {
-            pa = shearPressure.pInf(alpha, magSa);
         }
     }
 

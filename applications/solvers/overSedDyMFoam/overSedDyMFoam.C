@@ -123,6 +123,8 @@ int main(int argc, char *argv[])
     #include "checkLinearSolvers.H"
     #include "checkMovingWalls.H"
 
+    #include "startClosures.H"
+
     #include "CourantNos.H"
     #include "setInitialDeltaT.H"
 
@@ -159,6 +161,8 @@ int main(int argc, char *argv[])
             if (sedimentPresent)
             {
                 #include "alphaEqn.H"
+
+                const bool solveShearPressure = true;
                 #include "closures.H"
             }
 
