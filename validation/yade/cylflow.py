@@ -224,6 +224,11 @@ def build_engines():
 
 def prepare():
     out = os.path.join(ST, 'prepared.yade.gz')
+    # a prepared packing committed for a later session (resume/<case>/, see README)
+    committed = os.path.join(HERE, 'resume', CASE, 'prepared.yade.gz')
+    if not os.path.exists(out) and os.path.exists(committed):
+        shutil.copy(committed, out)
+        log('prepare: %s taken from %s' % (os.path.basename(out), committed))
     if os.path.exists(out):
         log('prepare: %s exists, skipped' % out)
         return
