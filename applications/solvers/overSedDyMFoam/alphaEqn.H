@@ -6,8 +6,12 @@
 // phir = phi.a - phi.b the relative flux of the phases (Eq. 31; the mesh
 // flux cancels in the difference).  The contact-pressure part of the
 // particle flux is made implicit: the laplacian of alphaPpDiffusivity is
-// added implicitly and removed explicitly at the current alpha, so it only
-// damps the change of alpha within a time step and vanishes at convergence.
+// added implicitly and removed explicitly at the alpha of the last outer
+// corrector, so that it vanishes at the outer loop's convergence (PIMPLE
+// contactFluxCorrection lastCorrector, the default); it then damps the
+// change of alpha between correctors, which slows their convergence where
+// the packing is stiff.  With contactFluxCorrection stepStart it is removed
+// at the step-start alpha and damps the change over the step instead.
 {
     const word alphaScheme(schemeTerms::alphaConvection());
     const word alpharScheme(schemeTerms::alphaRelativeConvection());
@@ -19,7 +23,12 @@
     if (contactPressure->active())
     {
         tAlphaPpExplicit =
-            fvc::laplacian(alphaPpDiffusivity, alpha, alphaPpScheme);
+            fvc::laplacian
+            (
+                alphaPpDiffusivity,
+                contactFluxFromStepStart ? alpha.oldTime() : alpha,
+                alphaPpScheme
+            );
     }
 
     for (label acorr = 0; acorr < nAlphaCorr; ++acorr)

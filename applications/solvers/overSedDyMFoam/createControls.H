@@ -12,5 +12,6 @@ bool massFluxInterpolation = false;
 bool checkMeshCourantNo = false;
 bool adjustFringe = false;
 label nAlphaCorr = 1;
+bool contactFluxFromStepStart = false;
 
 #include "readControls.H"

@@ -18,4 +18,22 @@ maxDeltaT = runTime.controlDict().lookupOrDefault<scalar>("maxDeltaT", GREAT);
         pimpleDict.lookupOrDefault("checkMeshCourantNo", false);
     adjustFringe = pimpleDict.lookupOrDefault("oversetAdjustPhi", false);
     nAlphaCorr = pimpleDict.lookupOrDefault<label>("nAlphaCorr", 1);
+
+    // The explicit part of the implicit contact-pressure flux of alphaEqn.H:
+    // at the alpha of the last outer corrector (the term vanishes at the
+    // outer loop's convergence, and slows it) or at the step start (it then
+    // damps the change of alpha over the step, O(dt))
+    const word contactFlux
+    (
+        pimpleDict.lookupOrDefault<word>("contactFluxCorrection", "lastCorrector")
+    );
+    if (contactFlux != "lastCorrector" && contactFlux != "stepStart")
+    {
+        FatalIOErrorInFunction(pimpleDict)
+            << "Invalid value '" << contactFlux << "' for keyword"
+            << " 'contactFluxCorrection' in " << pimpleDict.name() << nl
+            << "    valid: lastCorrector or stepStart" << nl
+            << exit(FatalIOError);
+    }
+    contactFluxFromStepStart = (contactFlux == "stepStart");
 }
