@@ -29,11 +29,13 @@ maxDeltaT = runTime.controlDict().lookupOrDefault<scalar>("maxDeltaT", GREAT);
     );
     if (contactFlux != "lastCorrector" && contactFlux != "stepStart")
     {
-        FatalIOErrorInFunction(pimpleDict)
-            << "Invalid value '" << contactFlux << "' for keyword"
-            << " 'contactFluxCorrection' in " << pimpleDict.name() << nl
-            << "    valid: lastCorrector or stepStart" << nl
-            << exit(FatalIOError);
+        sediment::badValue
+        (
+            pimpleDict,
+            "contactFluxCorrection",
+            contactFlux,
+            "lastCorrector or stepStart"
+        );
     }
     contactFluxFromStepStart = (contactFlux == "stepStart");
 }
