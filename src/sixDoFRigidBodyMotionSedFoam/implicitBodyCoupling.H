@@ -224,12 +224,6 @@ public:
             return active_;
         }
 
-        //- Calls within the current time step (one per body update)
-        label iteration() const
-        {
-            return iteration_;
-        }
-
         //- Relative force residual of the last update that has one (the
         //- second and later updates of a time step)
         scalar residual() const

@@ -224,15 +224,6 @@ public:
                     << " (at most " << nCorrPIMPLE() << ")" << nl << endl;
             }
         }
-
-
-    // Member Functions
-
-        //- The outer loop ends on the bodies' convergence
-        bool bodyControl() const
-        {
-            return bodyControl_;
-        }
 };
 
 
