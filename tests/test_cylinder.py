@@ -62,6 +62,11 @@ Two short runs:
   within tolerance, or at the maximum of 20; the rise after the release at
   maxCo 0.5 within 3 % of maxCo 0.1, where the fixed 3 correctors are more
   than 10 % off.
+- Slip freed with the converged loop (Allrun -converged: also the friction
+  once per step and the stabilised transposed stress): the steps after the
+  release transient end on the body's convergence, without oscillation, and
+  maxCo 0.5 rises within 3 % of maxCo 0.1; the plain loop's steps do not
+  converge.
 - with a free rigid lid on top (-top lid, the DEM's glued top layer; 20 d
   channel, NoSlip, 0.3 s): the lid moves as one body between rest and u0
   and the grains exert no net force on it.
@@ -171,6 +176,21 @@ def noslip_large_steps(flow_noslip):
             for name, options in (("converged", ("-maxCo 0.5", "-converged")),
                                   ("fixed", ("-maxCo 0.5",)),
                                   ("reference", ("-maxCo 0.1", "-converged")))}
+
+
+@pytest.fixture(scope="module")
+def slip_large_steps(flow):
+    """Slip freed with maxDeltaT 1 s: converged outer loop (-converged: the
+    friction once per step and the stabilised transposed stress) at maxCo
+    0.5 and, as the reference, at maxCo 0.1; and the converged loop at
+    maxCo 0.5 without them (the outer loop of earlier versions)."""
+    root = flow.parent
+    return {name: allrun_free(flow, root / f"slip_{name}", "Slip",
+                              "-maxDeltaT 1", *options)
+            for name, options in (("converged", ("-maxCo 0.5", "-converged")),
+                                  ("reference", ("-maxCo 0.1", "-converged")),
+                                  ("plain", ("-maxCo 0.5", "-converged",
+                                             "-plainStress")))}
 
 
 def force_rows(case):
@@ -468,6 +488,42 @@ def test_outer_loop_ends_on_the_body_convergence(noslip_large_steps):
     assert ended > n // 4 and mean < 20
     assert abs(rise["converged"] / rise["reference"] - 1) < 0.03
     assert abs(rise["fixed"] / rise["reference"] - 1) > 0.1
+
+
+def test_slip_outer_loop_converges(slip_large_steps):
+    """Slip freed, converged loop: after the release transient (0.1 s)
+    the steps end on the body's convergence (at least 90 % of them, at
+    maxCo 0.5 and 0.1; measured 94 and 100 %), the body does not oscillate
+    (max |v| after 0.05 s within 20 % of the mean rise velocity) and the
+    rise at maxCo 0.5 is within 3 % of maxCo 0.1 (measured 0.4 %).  With
+    the friction evaluated in every corrector and the transposed stress
+    unstabilised (-plainStress) the sub-iterations of the same steps do not
+    converge: fewer than half of them end before the maximum of 20
+    (measured: none, and max |v| 3.6 times the mean)."""
+    def converged_after_release(case):
+        steps = outer_loops(case)
+        times = [float(t) for t in re.findall(
+            r"^Time = (\S+)", (case / "log.overSedDyMFoam").read_text(), re.M)]
+        late = [converged for t, (_, _, converged) in zip(times, steps)
+                if t > 0.1]
+        return sum(late) / len(late)
+
+    for name in ("converged", "reference"):
+        check_outer_loops(slip_large_steps[name])
+    share = {name: converged_after_release(case)
+             for name, case in slip_large_steps.items()}
+    motion = {name: rise_after_release(case)
+              for name, case in slip_large_steps.items()}
+    print("; ".join(f"{name}: {100*share[name]:.0f} % of the steps after 0.1 s"
+                    f" converged, rise {rise:+.4f} d, mean v {mean_v:.3e},"
+                    f" max |v| {vmax:.3e} m/s"
+                    for name, (rise, mean_v, vmax) in motion.items()))
+    for name in ("converged", "reference"):
+        rise, mean_v, vmax = motion[name]
+        assert share[name] >= 0.9
+        assert mean_v > 0 and vmax < 1.2 * mean_v
+    assert abs(motion["converged"][0] / motion["reference"][0] - 1) < 0.03
+    assert share["plain"] < 0.5
 
 
 def restart_at(free, case, keep_coupling_state=True):

@@ -68,6 +68,34 @@ if (sedimentPresent)
                 fvm::laplacian(fvc::interpolate(nuaTotal), Ua)
               + fvc::div(nuaTotal*dev2(T(fvc::grad(Ua))))
             );
+
+        // Stabilisation of the explicit part (PIMPLE
+        // deviatoricStressStabilisation theta): theta (alpha nu_a + nu_s)
+        // laplacian(U.a) implicit minus the same at the last outer
+        // corrector's U.a, zero once the outer loop has converged.  The
+        // explicit div(nu dev2(T(grad U.a))) is of the size of the implicit
+        // laplacian for compressive motion and, lagged by one corrector,
+        // alternates from one to the next where nu_s is large (a slip wall
+        // moving into the packing); the larger implicit operator damps it,
+        // as the implicit (2 mu + lambda) laplacian of a segregated
+        // solid-stress solver (Jasak & Weller 2000, Int. J. Numer. Meth.
+        // Engng 48, 267-287; OpenFOAM's solidDisplacementFoam).
+        if (deviatoricStressStabilisation > 0)
+        {
+            const surfaceScalarField nuStabilisation
+            (
+                "nuStabilisation",
+                deviatoricStressStabilisation*fvc::interpolate(nuaTotal)
+            );
+            const word scheme(schemeTerms::UaStressLaplacian());
+
+            tUaEqn.ref() -=
+                1/max(alpha, alphaSmall)
+               *(
+                    fvm::laplacian(nuStabilisation, Ua, scheme)
+                  - fvc::laplacian(nuStabilisation, Ua, scheme)
+                );
+        }
     }
 
     tUaEqn.ref().relax();

@@ -8,10 +8,9 @@
 // particle flux is made implicit: the laplacian of alphaPpDiffusivity is
 // added implicitly and removed explicitly at the alpha of the last outer
 // corrector, so that it vanishes at the outer loop's convergence (PIMPLE
-// contactFluxCorrection lastCorrector, the default); it then damps the
-// change of alpha between correctors, which slows their convergence where
-// the packing is stiff.  With contactFluxCorrection stepStart it is removed
-// at the step-start alpha and damps the change over the step instead.
+// contactFluxCorrection lastCorrector, the default).  With
+// contactFluxCorrection stepStart it is removed at the step-start alpha: it
+// then damps the change of alpha over the step, an O(dt) term.
 {
     const word alphaScheme(schemeTerms::alphaConvection());
     const word alpharScheme(schemeTerms::alphaRelativeConvection());

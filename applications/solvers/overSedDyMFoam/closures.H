@@ -1,7 +1,10 @@
 // Closures of the current alpha and velocities.  Terms switched off
 // ('none') are neither evaluated nor stored.  The includer sets
 // solveShearPressure: the transport of pa with dilatancy (Eq. 12) is a step
-// in time, solved in the outer correctors only (not at start-up).
+// in time, solved in the outer correctors only (not at start-up); and
+// updateFriction: with PIMPLE frictionOnFinalIterOnly the mu(I) friction is
+// evaluated at the final outer corrector only, and the other correctors of
+// the next step keep it.
 {
     // Contact pressure, Eq. 9
     if (contactPressure->active())
@@ -11,7 +14,7 @@
     }
 
     // Shear rate |S| = sqrt(2 S:S) of the particle phase, S of Eq. 6
-    if (friction.active() || shearPressure.active())
+    if ((friction.active() && updateFriction) || shearPressure.active())
     {
         magSa = Foam::sqrt(2.0)*mag(dev(symm(fvc::grad(Ua))));
     }
@@ -49,7 +52,7 @@
     }
 
     // mu(I) friction, Eqs. 14 and 16, capped at nuMax
-    if (friction.active())
+    if (friction.active() && updateFriction)
     {
         muI = friction.muI(pS, magSa);
         nuFra = min(friction.nuFra(pS, magSa, muI), nuMax);

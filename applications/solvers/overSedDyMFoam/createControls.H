@@ -13,5 +13,7 @@ bool checkMeshCourantNo = false;
 bool adjustFringe = false;
 label nAlphaCorr = 1;
 bool contactFluxFromStepStart = false;
+bool frictionOnFinalIterOnly = false;
+scalar deviatoricStressStabilisation = 0;
 
 #include "readControls.H"

@@ -163,6 +163,8 @@ int main(int argc, char *argv[])
                 #include "alphaEqn.H"
 
                 const bool solveShearPressure = true;
+                const bool updateFriction =
+                    !frictionOnFinalIterOnly || pimple.finalIter();
                 #include "closures.H"
             }
 

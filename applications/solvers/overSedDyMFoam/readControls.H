@@ -21,8 +21,8 @@ maxDeltaT = runTime.controlDict().lookupOrDefault<scalar>("maxDeltaT", GREAT);
 
     // The explicit part of the implicit contact-pressure flux of alphaEqn.H:
     // at the alpha of the last outer corrector (the term vanishes at the
-    // outer loop's convergence, and slows it) or at the step start (it then
-    // damps the change of alpha over the step, O(dt))
+    // outer loop's convergence) or at the step start (it then damps the
+    // change of alpha over the step, O(dt))
     const word contactFlux
     (
         pimpleDict.lookupOrDefault<word>("contactFluxCorrection", "lastCorrector")
@@ -38,4 +38,23 @@ maxDeltaT = runTime.controlDict().lookupOrDefault<scalar>("maxDeltaT", GREAT);
         );
     }
     contactFluxFromStepStart = (contactFlux == "stepStart");
+
+    // The mu(I) friction (nu_s = mu(I) p/|S|, capped) evaluated once per
+    // time step, at the final outer corrector, as OpenFOAM's
+    // turbOnFinalIterOnly does for a turbulence model: between outer
+    // correctors the plastic viscosity is a Picard iteration that does not
+    // converge where it is far below its cap (closures.H)
+    frictionOnFinalIterOnly =
+        pimpleDict.found("frictionOnFinalIterOnly")
+     && sediment::readSwitch(pimpleDict, "frictionOnFinalIterOnly");
+
+    // theta of the implicit laplacian theta (alpha nu_a + nu_s) added to
+    // the sediment stress and removed explicitly (UEqns.H), >= 0
+    deviatoricStressStabilisation =
+        sediment::readNonNegative
+        (
+            pimpleDict,
+            "deviatoricStressStabilisation",
+            0
+        );
 }

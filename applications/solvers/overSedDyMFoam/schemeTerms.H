@@ -136,6 +136,13 @@ public:
             return "interpolate(alphaPpDiffusivity)";
         }
 
+        //- The implicit sediment stress, also the scheme of its
+        //- stabilisation (PIMPLE deviatoricStressStabilisation)
+        static word UaStressLaplacian()
+        {
+            return "laplacian(interpolate(((alpha.a*nu)+nuFra)),U.a)";
+        }
+
 
 private:
 
@@ -340,8 +347,8 @@ public:
                 );
                 add
                 (
-                    lap, "laplacian(interpolate(((alpha.a*nu)+nuFra)),U.a)",
-                    corrected, "sediment stress, implicit part"
+                    lap, UaStressLaplacian(), corrected,
+                    "sediment stress, implicit part (and its stabilisation)"
                 );
                 add
                 (

@@ -21,5 +21,6 @@ if
         << runTime.timeName() << ")" << nl << endl;
 
     const bool solveShearPressure = false;
+    const bool updateFriction = true;
     #include "closures.H"
 }
