@@ -439,12 +439,14 @@ def test_freed_cylinder_real_inertia_time_step_converged(free, free_fine):
 
 
 def outer_loops(case):
-    """Per time step: the number of outer correctors, the coupling residuals
-    in them, and whether the step ended on the body's convergence."""
+    """Per time step: its time, the number of outer correctors, the coupling
+    residuals in them, and whether the step ended on the body's
+    convergence."""
     text = (case / "log.overSedDyMFoam").read_text()
     steps = []
     for step in text.split("\nTime = ")[1:]:
-        steps.append((len(re.findall(r"^PIMPLE: iteration", step, re.M)),
+        steps.append((float(step.split(None, 1)[0]),
+                      len(re.findall(r"^PIMPLE: iteration", step, re.M)),
                       [float(r) for r in re.findall(
                           r"^Implicit coupling cylinder: outer corrector \d+,"
                           r" residual (\S+)", step, re.M)],
@@ -457,14 +459,14 @@ def check_outer_loops(case, tolerance=1e-3, maximum=20):
     coupling residuals within tolerance, or at the maximum; the number of
     steps that ended on the convergence and the mean correctors per step."""
     steps = outer_loops(case)
-    assert steps and all(n == maximum for n, _, converged in steps
+    assert steps and all(n == maximum for _, n, _, converged in steps
                          if not converged)
-    ended = [residuals for n, residuals, converged in steps if converged]
+    ended = [residuals for _, _, residuals, converged in steps if converged]
     for residuals in ended:
         assert max(residuals[-3:-1]) <= tolerance
         assert all(max(pair) > tolerance
                    for pair in zip(residuals[:-3], residuals[1:-2]))
-    return len(ended), len(steps), np.mean([n for n, _, _ in steps])
+    return len(ended), len(steps), np.mean([n for _, n, _, _ in steps])
 
 
 def test_outer_loop_ends_on_the_body_convergence(noslip_large_steps):
@@ -501,10 +503,7 @@ def test_slip_outer_loop_converges(slip_large_steps):
     converge: fewer than half of them end before the maximum of 20
     (measured: none, and max |v| 3.6 times the mean)."""
     def converged_after_release(case):
-        steps = outer_loops(case)
-        times = [float(t) for t in re.findall(
-            r"^Time = (\S+)", (case / "log.overSedDyMFoam").read_text(), re.M)]
-        late = [converged for t, (_, _, converged) in zip(times, steps)
+        late = [converged for t, _, _, converged in outer_loops(case)
                 if t > 0.1]
         return sum(late) / len(late)
 

@@ -397,6 +397,17 @@ bool Foam::sediment::readSwitch(const dictionary& dict, const word& key)
 }
 
 
+bool Foam::sediment::readSwitch
+(
+    const dictionary& dict,
+    const word& key,
+    bool deflt
+)
+{
+    return dict.found(key) ? readSwitch(dict, key) : deflt;
+}
+
+
 Foam::label Foam::sediment::readCount
 (
     const dictionary& dict,

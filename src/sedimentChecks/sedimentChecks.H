@@ -95,6 +95,9 @@ void checkKeywords
 //- Mandatory switch: on/off, yes/no, true/false
 bool readSwitch(const dictionary& dict, const word& key);
 
+//- Optional switch, checked as readSwitch when present
+bool readSwitch(const dictionary& dict, const word& key, bool deflt);
+
 //- Mandatory entry, must be > 0
 scalar readPositive(const dictionary& dict, const word& key);
 

@@ -61,11 +61,13 @@ if (sedimentPresent)
     if (sedimentStress)
     {
         const volScalarField nuaTotal(alpha*nua + nuFra);
+        const surfaceScalarField nuaTotalf(fvc::interpolate(nuaTotal));
+        const word stressScheme(schemeTerms::UaStressLaplacian());
 
         tUaEqn.ref() -=
             1/max(alpha, alphaSmall)
            *(
-                fvm::laplacian(fvc::interpolate(nuaTotal), Ua)
+                fvm::laplacian(nuaTotalf, Ua, stressScheme)
               + fvc::div(nuaTotal*dev2(T(fvc::grad(Ua))))
             );
 
@@ -85,15 +87,13 @@ if (sedimentPresent)
             const surfaceScalarField nuStabilisation
             (
                 "nuStabilisation",
-                deviatoricStressStabilisation*fvc::interpolate(nuaTotal)
+                deviatoricStressStabilisation*nuaTotalf
             );
-            const word scheme(schemeTerms::UaStressLaplacian());
-
             tUaEqn.ref() -=
                 1/max(alpha, alphaSmall)
                *(
-                    fvm::laplacian(nuStabilisation, Ua, scheme)
-                  - fvc::laplacian(nuStabilisation, Ua, scheme)
+                    fvm::laplacian(nuStabilisation, Ua, stressScheme)
+                  - fvc::laplacian(nuStabilisation, Ua, stressScheme)
                 );
         }
     }

@@ -132,8 +132,7 @@ protected:
 
             const dictionary pimpleDict(dict());
             bodyControl_ =
-                pimpleDict.found("bodyCouplingControl")
-             && sediment::readSwitch(pimpleDict, "bodyCouplingControl");
+                sediment::readSwitch(pimpleDict, "bodyCouplingControl", false);
 
             if (!bodyControl_)
             {

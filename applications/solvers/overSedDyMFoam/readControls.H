@@ -45,8 +45,7 @@ maxDeltaT = runTime.controlDict().lookupOrDefault<scalar>("maxDeltaT", GREAT);
     // correctors the plastic viscosity is a Picard iteration that does not
     // converge where it is far below its cap (closures.H)
     frictionOnFinalIterOnly =
-        pimpleDict.found("frictionOnFinalIterOnly")
-     && sediment::readSwitch(pimpleDict, "frictionOnFinalIterOnly");
+        sediment::readSwitch(pimpleDict, "frictionOnFinalIterOnly", false);
 
     // theta of the implicit laplacian theta (alpha nu_a + nu_s) added to
     // the sediment stress and removed explicitly (UEqns.H), >= 0

@@ -23,7 +23,8 @@ Description
     tutorialsDyM/2DCylinderUniformGranularFlow) and what uses it.  The
     equations take from here the names that they give explicitly (the
     convection of alpha, U.a, U.b and pa, the implicit contact-pressure
-    flux, the face value of its diffusivity); the other names are those
+    flux, the face value of its diffusivity, the implicit sediment stress);
+    the other names are those
     that OpenFOAM composes from the field names, e.g.
     laplacian(interpolate(nuEff.b),U.b).  tests/test_sedFoamInput.py
     compares the list with the terms that OpenFOAM looks up in the runs of
