@@ -522,6 +522,18 @@ def free_cylinder(m):
         % (rc, P.rhoCyl, mass, mass * P.g / Ly, P.release))
 
 
+def needs_start_state(name, T):
+    """Whether phase `name` of duration T starts from the prepared (or fixed-end) state: not when
+    it is finished to T, or resumes from a local or committed checkpoint."""
+    donef = os.path.join(RES, 'phase_%s_done.json' % name)
+    if os.path.exists(donef) and T <= float(json.load(open(donef))['T']) + 1e-9:
+        return False
+    for where in (ST, os.path.join(HERE, 'resume', CASE)):
+        if all(os.path.exists(os.path.join(where, name + ext)) for ext in ('_ckpt.yade.gz', '_ckpt.npz')):
+            return False
+    return True
+
+
 def run_flow(name, T, accumulate_from, freed):
     """Generic loop for the fixed and freed phases, with checkpoint/resume. A phase is done when
     results/<case>/phase_<name>_done.json says so (its end state may have been deleted)."""
@@ -693,9 +705,14 @@ log('cylflow.py %s: %s' % (CASE, ' '.join(sys.argv[1:])))
 # released at the start of the driving, the freed phase does not need the fixed one: it runs first
 allPhases = ['prepare', 'freed', 'fixed'] if P.release == 'start' else ['prepare', 'fixed', 'freed']
 phases = allPhases if P.phase == 'all' else [P.phase]
+later = [(FREED, P.tFreed) if ph == 'freed' else ('fixed', P.tStartup + P.tFixed)
+         for ph in phases if ph != 'prepare']
 for ph in phases:
     if ph == 'prepare':
-        prepare()
+        if later and not any(needs_start_state(name, T) for name, T in later):
+            log('prepare: not needed (the later phases are finished or resume from a checkpoint)')
+        else:
+            prepare()
     elif ph == 'fixed':
         run_flow('fixed', P.tStartup + P.tFixed, P.tStartup, freed=False)
     elif ph == 'freed':
