@@ -276,7 +276,7 @@ def test_body_leaving_the_domain(templates, tmp_path):
 
     good = check_stopped(
         case, *run_to_fault(case),
-        r"The body has left the domain: centre of mass \([^)]*\) outside "
+        r"The body has left the domain: its centre \([^)]*\) outside "
         r"the mesh bounds \(-0\.04995 -0\.04995 -0\.04995\) "
         r"\(0\.04995 0\.04995 0\.04995\)",
         ["U.b", "p_rbgh"], NCELLS_SPHERE)

@@ -20,6 +20,11 @@ Read by overSedDyMFoam:
   bad massConvention, or buoyancyReduced on patches that do not enclose a
   body, is a FatalIOError; sedFoam's cylinder mass gives 2500 kg/m3 on a
   0.01 m deep mesh;
+- sedFoam's spellings of the falling sphere (dimensioned nuMax, alphaSmall,
+  alphaDiffusion; reportToFile; timeInterval; libforcesSedFoam.so) run bit
+  for bit; a body whose patches are not in the mesh (sedFoam's Case1D
+  precursors) stops with the staticFvMesh fix; a centreOfMass away from
+  the body is a warning and moves the body the same;
 - system/fvSchemes with 'default none': every missing term of the solver
   is reported in one FatalIOError; the list is that of the terms OpenFOAM
   looks up in the runs of the templates (with the fvSchemes debug switch),
@@ -442,6 +447,86 @@ def test_massConvention_refused(sphere, reference, tmp_path, mistake):
     assert "dynamicMeshDict.sixDoFRigidBodyMotionCoeffs" in fatal
     missing = [s for s in expected if s not in fatal]
     assert not missing, f"{missing} not in:\n{fatal}"
+
+
+# sedFoam's spellings of the falling sphere (tutorialsDyM/FallingSphereMorphing
+# of SedFoam/sedfoam) in the solver's own dictionaries: the dimensioned numerical
+# keys of transportProperties (at their defaults), reportToFile of the body,
+# timeInterval of forcesSed and its library's name there, libforcesSedFoam.so
+SEDFOAM_SPHERE_EDITS = [
+    ("constant/transportProperties", "phaseb\n{",
+     "nuMax nuMax [0 2 -1 0 0 0 0] 1000;\n"
+     "alphaSmall alphaSmall [0 0 0 0 0 0 0] 1e-06;\n"
+     "alphaDiffusion alphaDiffusion [0 2 -1 0 0 0 0] 0;\nphaseb\n{"),
+    (DYNAMIC, "report          on;", "report          on;\n    reportToFile    on;"),
+    ("system/controlDict", "writeInterval   1;\n        log",
+     "writeInterval   1;\n        timeInterval    1;\n        log"),
+    ("system/controlDict", '("libforcesSed.so")', '("libforcesSedFoam.so")'),
+]
+
+
+def test_sedfoam_sphere_spellings(sphere, reference, tmp_path):
+    """The spellings run unchanged, bit for bit; reportToFile and
+    timeInterval are listed as ignored; nuMax is read with its dimensions
+    (a wrong set is refused naming it)."""
+    case = copy(sphere, tmp_path / "case")
+    for fname, old, new in SEDFOAM_SPHERE_EDITS:
+        edit(case / fname, old, new)
+    out, state = run_body(case)
+    assert state["w"] == reference["state"]["w"]
+    assert "Could not load" not in out
+    assert re.search(r"dynamicMeshDict.sixDoFRigidBodyMotionCoeffs\" not used "
+                     r"with the models selected \(ignored\): 1\(reportToFile\)",
+                     out), out[:4000]
+    assert re.search(r"functions.forces\" not used with the models selected "
+                     r"\(ignored\): \d+\([^)]*timeInterval", out), out[:6000]
+
+    wrong = copy(sphere, tmp_path / "wrong")
+    edit(wrong / "constant/transportProperties", "phaseb\n{",
+         "nuMax nuMax [0 0 0 0 0 0 0] 1000;\nphaseb\n{")
+    fatal = solver_refused(wrong)
+    print(fatal)
+    assert "Wrong dimensions for keyword 'nuMax'" in fatal
+    assert re.search(r"expected: +\[0 2 -1 0 0 0 0\]", fatal), fatal
+
+
+def test_body_patches_not_in_the_mesh(sphere, tmp_path):
+    """A dynamicMeshDict whose body is not in the mesh at all (sedFoam's
+    Case1D precursors carry the 2-D case's body and run with a static-mesh
+    solver) stops with the one-line fix; a misspelt patch beside a valid
+    one gets the valid patches only."""
+    absent = copy(sphere, tmp_path / "absent")
+    edit(absent / DYNAMIC, "patches         (sphere);",
+         "patches         (cylinder);")
+    fatal = solver_refused(absent)
+    print(fatal)
+    assert "Patch 'cylinder' in 'patches'" in fatal
+    assert "'dynamicFvMesh staticFvMesh;'" in fatal
+
+    misspelt = copy(sphere, tmp_path / "misspelt")
+    edit(misspelt / DYNAMIC, "patches         (sphere);",
+         "patches         (sphere sphre);")
+    fatal = solver_refused(misspelt)
+    assert "Patch 'sphre' in 'patches'" in fatal
+    assert "staticFvMesh" not in fatal
+
+
+def test_centre_of_mass_away_from_the_body(sphere, reference, tmp_path):
+    """A centreOfMass 1 m from the body along its fall line (sedFoam's
+    cylinder gives one 1 m away): a warning with the centre of the patches,
+    the same fall (to round-off of positions 1 m from the origin: 1e-8),
+    and the domain check follows the body, not the given point."""
+    away = dict(reference, centre="0 0 1")
+    case = with_mass(sphere, away, tmp_path / "case",
+                     f"mass {RHO_S * reference['V']!r};")
+    out, state = run_body(case)
+    m = re.search(r"centreOfMass \(0 0 1\) of \S+ lies outside the mesh "
+                  r"\(.*?\) \(.*?\); the centre of the body's patches is "
+                  r"\(([^)]*)\)", out)
+    assert m, out[:5000]
+    centre = [float(x) for x in m.group(1).split()]
+    assert np.allclose(centre, 0, atol=1e-12), centre
+    assert state["w"] == pytest.approx(reference["state"]["w"], rel=1e-8)
 
 
 CYLINDER_DYNAMIC = """FoamFile { version 2.0; format ascii; class dictionary; object dynamicMeshDict; }

@@ -184,7 +184,8 @@ void Foam::functionObjects::forcesSed::checkKeywords
         },
         {
             "U", "rho", "rhoInf", "pRef", "porosity", "directForceDensity",
-            "fD", "binData", "writeFields", "p_hyd", "p_rbgh", "alpha.a"
+            "fD", "binData", "writeFields", "p_hyd", "p_rbgh", "alpha.a",
+            "timeInterval"
         }
     );
 }

@@ -163,8 +163,9 @@ Usage
     is a FatalIOError with the nearest valid one; the keywords of
     OpenFOAM's forces and of sedFoam's forcesSed without a meaning here
     (rho, rhoInf, pRef, porosity, directForceDensity, fD, binData,
-    writeFields, U, p_hyd, p_rbgh, alpha.a) are listed in the log as
-    ignored.
+    writeFields, U, p_hyd, p_rbgh, alpha.a, and timeInterval, which
+    sedFoam's cases give beside writeControl timeStep) are listed in the
+    log as ignored.
 
     The usual function-object controls (writeControl, writeInterval > 0,
     executeControl, ...) apply: the forces are computed in execute() and

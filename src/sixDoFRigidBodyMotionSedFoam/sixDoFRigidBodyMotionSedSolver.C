@@ -466,8 +466,11 @@ void Foam::sixDoFRigidBodyMotionSedSolver::checkKeywords
 )
 {
     // The keys of this class (header table) and of OpenFOAM's rigid body,
-    // its restart state and its stock solver, checked before any is read
-    sediment::checkKnownKeys
+    // its restart state and its stock solver, checked before any is read;
+    // sedFoam's reportToFile (later OpenFOAM versions' state file) is
+    // accepted and ignored: the state is always written to
+    // postProcessing/sixDoFRigidBodyMotion
+    sediment::checkKeywords
     (
         coeffs,
         {
@@ -479,7 +482,8 @@ void Foam::sixDoFRigidBodyMotionSedSolver::checkKeywords
             "accelerationDamping", "report", "initialCentreOfMass",
             "initialOrientation", "orientation", "centreOfRotation",
             "velocity", "acceleration", "angularMomentum", "torque"
-        }
+        },
+        {"reportToFile"}
     );
 
     sediment::requireEntry
@@ -536,8 +540,13 @@ Foam::dictionary Foam::sixDoFRigidBodyMotionSedSolver::bodyCoefficients
 {
     checkKeywords(coeffs);
 
-    // Every entry of 'patches' must match a patch
+    // Every entry of 'patches' must match a patch.  A mesh with none of
+    // them is a case without the body: sedFoam's precursor cases (Case1D of
+    // its tutorials) carry the dynamicMeshDict of their 2-D case and are run
+    // with sedFoam's static-mesh solver, which does not read it
     const wordRes patches(coeffs.get<wordRes>("patches"));
+    const bool bodyInMesh =
+        !mesh.boundaryMesh().patchSet(patches, false).empty();
     for (const wordRe& patchName : patches)
     {
         if (mesh.boundaryMesh().patchSet(wordRes(1, patchName), false).empty())
@@ -546,8 +555,17 @@ Foam::dictionary Foam::sixDoFRigidBodyMotionSedSolver::bodyCoefficients
                 << "Patch '" << patchName << "' in 'patches' of "
                 << coeffs.name() << " matches no patch of the mesh." << nl
                 << "    Valid patches: "
-                << flatOutput(mesh.boundaryMesh().names()) << nl
-                << exit(FatalIOError);
+                << flatOutput(mesh.boundaryMesh().names()) << nl;
+            if (!bodyInMesh)
+            {
+                FatalIOError
+                    << "    The mesh has none of the body's patches. For a run"
+                    << " without the body (a precursor that sedFoam runs with"
+                    << " its static-mesh solver), set 'dynamicFvMesh"
+                    << " staticFvMesh;' in constant/dynamicMeshDict or remove"
+                    << " that file." << nl;
+            }
+            FatalIOError << exit(FatalIOError);
         }
     }
 
@@ -632,6 +650,31 @@ Foam::dictionary Foam::sixDoFRigidBodyMotionSedSolver::bodyCoefficients
 }
 
 
+Foam::point Foam::sixDoFRigidBodyMotionSedSolver::patchCentre
+(
+    const polyMesh& mesh,
+    const labelUList& patchIDs,
+    const pointField& points0
+)
+{
+    vector areaMoment(Zero);
+    scalar area = 0;
+    for (const label patchi : patchIDs)
+    {
+        for (const face& f : mesh.boundaryMesh()[patchi])
+        {
+            const scalar a = f.mag(points0);
+            areaMoment += a*f.centre(points0);
+            area += a;
+        }
+    }
+    reduce(areaMoment, sumOp<vector>());
+    reduce(area, sumOp<scalar>());
+
+    return areaMoment/max(area, VSMALL);
+}
+
+
 void Foam::sixDoFRigidBodyMotionSedSolver::checkCoefficients() const
 {
     const dictionary& coeffs = coeffDict();
@@ -659,6 +702,19 @@ void Foam::sixDoFRigidBodyMotionSedSolver::checkCoefficients() const
         Info<< "Body volume from the patches " << body.volume()
             << ", density implied by the mass " << motion_.mass()/body.volume()
             << endl;
+    }
+
+    // A centre of mass away from the body (sedFoam's cylinder gives one
+    // 1 m from it) moves the body the same in translation; its rotations
+    // and moments are about that point
+    if (!mesh().bounds().contains(motion_.initialCentreOfMass()))
+    {
+        WarningInFunction
+            << "centreOfMass " << motion_.initialCentreOfMass() << " of "
+            << coeffs.name() << " lies outside the mesh "
+            << mesh().bounds() << "; the centre of the body's patches is "
+            << patchCentre0_ << ". The translation does not depend on it;"
+            << " the rotations and the moments are about it." << endl;
     }
 
     if (!(motion_.mass() > 0))
@@ -828,6 +884,15 @@ Foam::sixDoFRigidBodyMotionSedSolver::sixDoFRigidBodyMotionSedSolver
         motion_,
         addedMassCoefficient_,
         initialState(mesh, bodyDict_)
+    ),
+    patchCentre0_
+    (
+        patchCentre
+        (
+            mesh,
+            mesh.boundaryMesh().patchSet(patches_).sortedToc(),
+            points0()
+        )
     )
 {
     checkCoefficients();

@@ -138,7 +138,7 @@ Usage
         massConvention | How 'mass' is read: real (the real mass) or buoyancyReduced (sedFoam's (rho_body - rho_f) V); not with rhoObject | no | buoyancyReduced with 'rho rhoInf', else real
         rhoObject      | Body density [kg/m3], > 0 and at least 1 % of the medium's (alpha rho_s + (1 - alpha) rho_f on the body): mass = rhoObject V of the patch-enclosed volume | or mass |
         momentOfInertia | Principal moments [kg m2], > 0          | yes, unless rhoObject | from geometry
-        centreOfMass   | Initial centre of mass                   | yes, unless rhoObject | centroid
+        centreOfMass   | Initial centre of mass; outside the mesh a warning (the translation does not depend on it, the rotations and moments are about it) | yes, unless rhoObject | centroid
         test           | Gravity only, no surface forces          | no       | false
         CofGvelocity   | uniformVectorField receiving the body velocity | no | none
         writeState     | Write postProcessing/.../state.dat       | no       | true
@@ -149,7 +149,13 @@ Usage
         accelerationDamping | Damping of the acceleration (OpenFOAM's), 0 < value <= 1 | no | 1
         rho            | Stock key of kinematic solvers (the pressures are dynamic here): 'rho rhoInf', sedFoam's pair, selects massConvention buoyancyReduced by default; otherwise ignored | no |
         rhoInf         | Stock key of kinematic solvers: its value is not used (rho_f is phaseb/rho) | no |
+        reportToFile   | sedFoam's key (later OpenFOAM versions' state file): ignored, the state is always written (writeState) | no |
     \endtable
+    The solution guard's domain check follows the centre of the body's
+    patch faces moved by the translation (bodyCentre), not centreOfMass.
+    Patches none of which are in the mesh (sedFoam's Case1D precursors,
+    run there with a static-mesh solver) stop with the fix:
+    dynamicFvMesh staticFvMesh.
     A body less dense than 1 % of the medium around it (alpha rho_s +
     (1 - alpha) rho_f on its patches, forcesSed::mediumDensity) is a
     FatalIOError at the first body update: the buoyancy alone would
@@ -276,6 +282,10 @@ private:
         //- Implicit coupling of the translation with the medium
         implicitBodyCoupling coupling_;
 
+        //- Area-weighted centre of the body's patch faces at the undisplaced
+        //- points: where the body is, whatever centreOfMass says
+        point patchCentre0_;
+
 
     // Private Member Functions
 
@@ -316,6 +326,15 @@ private:
         (
             const polyMesh& mesh,
             const dictionary& coeffs
+        );
+
+        //- Area-weighted centre of the faces of the patches at the
+        //- undisplaced points (parallel reduced)
+        static point patchCentre
+        (
+            const polyMesh& mesh,
+            const labelUList& patchIDs,
+            const pointField& points0
         );
 
         //- Stop with a FatalIOError on inconsistent coefficients
@@ -377,6 +396,16 @@ public:
         const implicitBodyCoupling& coupling() const
         {
             return coupling_;
+        }
+
+        //- Where the body is: the centre of its patch faces, moved by the
+        //- translation of the centre of mass (sedFoam's cases may give a
+        //- centreOfMass away from the body; the translation is the same)
+        point bodyCentre() const
+        {
+            return
+                patchCentre0_
+              + motion_.centreOfMass() - motion_.initialCentreOfMass();
         }
 
         //- The body's patches (names, regular expressions or groups)

@@ -28,18 +28,24 @@ const dimensionedScalar nuMax
 (
     "nuMax",
     dimViscosity,
-    sediment::readPositive(transportProperties, "nuMax", 1e3)
+    sediment::readPositive(transportProperties, "nuMax", dimViscosity, 1e3)
 );
 const scalar alphaSmall
 (
-    sediment::readPositive(transportProperties, "alphaSmall", 1e-6)
+    sediment::readPositive(transportProperties, "alphaSmall", dimless, 1e-6)
 );
 // Optional numerical diffusivity of alpha [m2/s]
 const dimensionedScalar alphaDiffusion
 (
     "alphaDiffusion",
     dimViscosity,
-    sediment::readNonNegative(transportProperties, "alphaDiffusion", 0)
+    sediment::readNonNegative
+    (
+        transportProperties,
+        "alphaDiffusion",
+        dimViscosity,
+        0
+    )
 );
 sediment::checkKeywords
 (

@@ -16,7 +16,7 @@ forAll(bodyMotions, bodyi)
     const sixDoFRigidBodyMotion& body = bodyMotions[bodyi].motion();
     guard.checkBody
     (
-        body.centreOfMass(),
+        bodyMotions[bodyi].bodyCentre(),
         body.v(),
         body.state().a(),
         runTime.deltaTValue()

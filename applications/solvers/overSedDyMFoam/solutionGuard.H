@@ -354,7 +354,7 @@ public:
             }
             else if (!mesh_.bounds().contains(centre))
             {
-                os  << "The body has left the domain: centre of mass "
+                os  << "The body has left the domain: its centre "
                     << centre << " outside the mesh bounds " << mesh_.bounds();
             }
             if (!os.str().empty())
