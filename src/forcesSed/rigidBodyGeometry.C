@@ -39,7 +39,8 @@ Foam::rigidBodyGeometry::rigidBodyGeometry
     volume_(0),
     centroid_(Zero),
     secondMoment_(Zero),
-    openness_(0)
+    openness_(0),
+    surfaceCentre_(Zero)
 {
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
 
@@ -85,7 +86,8 @@ Foam::rigidBodyGeometry::rigidBodyGeometry
     reduce(sumACf, sumOp<vector>());
     reduce(sumSf, sumOp<vector>());
 
-    const point x0(sumA > 0 ? point(sumACf/sumA) : point(Zero));
+    surfaceCentre_ = sumA > 0 ? point(sumACf/sumA) : point(Zero);
+    const point& x0 = surfaceCentre_;
 
     scalar sumV = 0;
     vector sumR(Zero);

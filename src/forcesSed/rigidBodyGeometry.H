@@ -64,6 +64,9 @@ class rigidBodyGeometry
         //- |sum Sf|/sum |Sf| in the geometric directions (0: closed)
         scalar openness_;
 
+        //- Area-weighted centre of the patch faces (open patches too)
+        point surfaceCentre_;
+
 
 public:
 
@@ -116,6 +119,13 @@ public:
         scalar openness() const
         {
             return openness_;
+        }
+
+        //- Area-weighted centre of the patch faces, defined for open
+        //- patches too (where the body is)
+        const point& surfaceCentre() const
+        {
+            return surfaceCentre_;
         }
 };
 

@@ -650,31 +650,6 @@ Foam::dictionary Foam::sixDoFRigidBodyMotionSedSolver::bodyCoefficients
 }
 
 
-Foam::point Foam::sixDoFRigidBodyMotionSedSolver::patchCentre
-(
-    const polyMesh& mesh,
-    const labelUList& patchIDs,
-    const pointField& points0
-)
-{
-    vector areaMoment(Zero);
-    scalar area = 0;
-    for (const label patchi : patchIDs)
-    {
-        for (const face& f : mesh.boundaryMesh()[patchi])
-        {
-            const scalar a = f.mag(points0);
-            areaMoment += a*f.centre(points0);
-            area += a;
-        }
-    }
-    reduce(areaMoment, sumOp<vector>());
-    reduce(area, sumOp<scalar>());
-
-    return areaMoment/max(area, VSMALL);
-}
-
-
 void Foam::sixDoFRigidBodyMotionSedSolver::checkCoefficients() const
 {
     const dictionary& coeffs = coeffDict();
@@ -887,12 +862,12 @@ Foam::sixDoFRigidBodyMotionSedSolver::sixDoFRigidBodyMotionSedSolver
     ),
     patchCentre0_
     (
-        patchCentre
+        rigidBodyGeometry
         (
             mesh,
             mesh.boundaryMesh().patchSet(patches_).sortedToc(),
             points0()
-        )
+        ).surfaceCentre()
     )
 {
     checkCoefficients();

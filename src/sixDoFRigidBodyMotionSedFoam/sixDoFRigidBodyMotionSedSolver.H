@@ -328,15 +328,6 @@ private:
             const dictionary& coeffs
         );
 
-        //- Area-weighted centre of the faces of the patches at the
-        //- undisplaced points (parallel reduced)
-        static point patchCentre
-        (
-            const polyMesh& mesh,
-            const labelUList& patchIDs,
-            const pointField& points0
-        );
-
         //- Stop with a FatalIOError on inconsistent coefficients
         void checkCoefficients() const;
 

@@ -705,8 +705,9 @@ log('cylflow.py %s: %s' % (CASE, ' '.join(sys.argv[1:])))
 # released at the start of the driving, the freed phase does not need the fixed one: it runs first
 allPhases = ['prepare', 'freed', 'fixed'] if P.release == 'start' else ['prepare', 'fixed', 'freed']
 phases = allPhases if P.phase == 'all' else [P.phase]
-later = [(FREED, P.tFreed) if ph == 'freed' else ('fixed', P.tStartup + P.tFixed)
-         for ph in phases if ph != 'prepare']
+# (name, duration) of the flow phases
+flowPhases = {'fixed': ('fixed', P.tStartup + P.tFixed), 'freed': (FREED, P.tFreed)}
+later = [flowPhases[ph] for ph in phases if ph in flowPhases]
 for ph in phases:
     if ph == 'prepare':
         if later and not any(needs_start_state(name, T) for name, T in later):
@@ -714,9 +715,9 @@ for ph in phases:
         else:
             prepare()
     elif ph == 'fixed':
-        run_flow('fixed', P.tStartup + P.tFixed, P.tStartup, freed=False)
+        run_flow(*flowPhases['fixed'], P.tStartup, freed=False)
     elif ph == 'freed':
-        run_flow(FREED, P.tFreed, 0.0, freed=True)
+        run_flow(*flowPhases['freed'], 0.0, freed=True)
     else:
         raise SystemExit('unknown phase ' + ph)
 log('done: %s' % ', '.join(phases))
