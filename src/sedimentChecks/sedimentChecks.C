@@ -719,4 +719,69 @@ Foam::scalar Foam::sediment::readValue
 }
 
 
+Foam::vector Foam::sediment::readVector
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    const vector& deflt
+)
+{
+    if (!dict.found(key))
+    {
+        return deflt;
+    }
+
+    const entry& e = *dict.findEntry(key, keyType::REGEX);
+    OStringStream form;
+    form<< "a vector, as '" << key << " (x y z);' or '" << key << " " << key
+        << " " << dims << " (x y z);'";
+
+    if (!e.isStream())
+    {
+        badValue(dict, key, entryText(e), form.str());
+    }
+    const ITstream& is = e.stream();
+
+    label i = (is.size() && is[0].isWord()) ? 1 : 0;
+    scalar multiplier = 1;
+    if (i < is.size() && is[i] == token::BEGIN_SQR)
+    {
+        label close = i;
+        while (close < is.size() && is[close] != token::END_SQR)
+        {
+            ++close;
+        }
+        if (close == is.size())
+        {
+            badValue(dict, key, entryText(e), form.str());
+        }
+        ITstream dimStream(is.name(), SubList<token>(is, close + 1 - i, i));
+        dimensionSet given(dimless);
+        given.read(dimStream, multiplier);
+        if (given != dims)
+        {
+            badDimensions(dict, key, given, dims);
+        }
+        i = close + 1;
+    }
+
+    // '(' x y z ')'
+    const bool isVector =
+        is.size() == i + 5
+     && is[i] == token::BEGIN_LIST
+     && is[i + 1].isNumber()
+     && is[i + 2].isNumber()
+     && is[i + 3].isNumber()
+     && is[i + 4] == token::END_LIST;
+    if (!isVector)
+    {
+        badValue(dict, key, entryText(e), form.str());
+    }
+
+    return multiplier
+       *vector(is[i + 1].number(), is[i + 2].number(), is[i + 3].number());
+}
+
+
 // ************************************************************************* //

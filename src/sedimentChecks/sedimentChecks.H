@@ -54,6 +54,7 @@ SourceFiles
 #include "dictionary.H"
 #include "dimensionSet.H"
 #include "IOobject.H"
+#include "vector.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -200,6 +201,17 @@ scalar readValue
     const word& key,
     const dimensionSet& dims,
     scalar deflt
+);
+
+//- Optional vector entry of dimensions dims: '(x y z)', '[dims] (x y z)'
+//- or 'name [dims] (x y z)' (sedFoam's form; the dimensions checked, their
+//- multiplier applied)
+vector readVector
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    const vector& deflt
 );
 
 //- FatalIOError naming the field file of io when its dimensions are not

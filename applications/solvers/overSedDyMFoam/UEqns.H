@@ -44,6 +44,12 @@ const auto continuitySource =
         tUbEqn.ref() += fvm::Sp(alpha*K/rhob, Ub);
     }
 
+    // Driving force of forceProperties (a uniform explicit source)
+    if (forcing.driven())
+    {
+        tUbEqn.ref() -= forcing.fluidAcceleration();
+    }
+
     tUbEqn.ref().relax();
 }
 
@@ -96,6 +102,11 @@ if (sedimentPresent)
                   - fvc::laplacian(nuStabilisation, Ua, stressScheme)
                 );
         }
+    }
+
+    if (forcing.driven())
+    {
+        tUaEqn.ref() -= forcing.sedimentAcceleration();
     }
 
     tUaEqn.ref().relax();

@@ -54,6 +54,9 @@ sediment::checkKeywords
     sediment::acceptedKeywords::transportProperties
 );
 
+// sedFoam's driving force and dilute-sediment clip (optional file)
+const sediment::forceProperties forcing(mesh, phasea, phaseb, alphaSmall);
+
 
 // Closures ------------------------------------------------------------------
 

@@ -59,6 +59,7 @@ Description
 #include "interfacialDrag.H"
 #include "ppModel.H"
 #include "granularRheology.H"
+#include "forceProperties.H"
 #include "fluxReconstructor.H"
 #include "oversetFaceInterpolation.H"
 #include "solutionGuard.H"

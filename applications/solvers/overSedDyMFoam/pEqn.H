@@ -165,6 +165,7 @@
         (
             fvc::grad(p_rbgh), HbyAb, rAUb, rhoa, rhob, reconstructFlux, Ua, Ub
         );
+        forcing.clipDiluteSediment(alpha, alphaf, Ua, Ub, phia, phib);
 
         #include "setWallFluxes.H"
         fluxes.setMixture(alphaf);
