@@ -84,6 +84,40 @@ void badDimensions
 }
 
 
+// The multiplier of the dimension set '[...]' held by the count tokens of
+// entry e from token first, checked against dims; tokens left over after
+// the set are reported with malformed
+Foam::scalar readDimensions
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const Foam::entry& e,
+    const Foam::label first,
+    const Foam::label count,
+    const Foam::dimensionSet& dims,
+    const Foam::string& malformed
+)
+{
+    using namespace Foam;
+
+    const ITstream& is = e.stream();
+    ITstream dimStream(is.name(), SubList<token>(is, count, first));
+    dimensionSet given(dimless);
+    scalar multiplier = 1;
+    given.read(dimStream, multiplier);
+
+    if (dimStream.nRemainingTokens())
+    {
+        sediment::badValue(dict, key, entryText(e), malformed);
+    }
+    if (given != dims)
+    {
+        badDimensions(dict, key, given, dims);
+    }
+    return multiplier;
+}
+
+
 // Mandatory number: 'value', or with dims also '[dims] value' and
 // 'name [dims] value' (the dimensions checked against dims, their
 // multiplier applied); anything else is reported with validRange
@@ -114,31 +148,16 @@ Foam::scalar readNumber
 
         if (dims && bracketed && is.last().isNumber())
         {
-            ITstream dimStream
+            const scalar multiplier = readDimensions
             (
-                is.name(),
-                SubList<token>(is, is.size() - 1 - first, first)
+                dict,
+                key,
+                e,
+                first,
+                is.size() - 1 - first,
+                *dims,
+                validRange + " (a number), as " + dimensionedForm(key, *dims)
             );
-            dimensionSet given(dimless);
-            scalar multiplier = 1;
-            given.read(dimStream, multiplier);
-
-            if (dimStream.nRemainingTokens())
-            {
-                sediment::badValue
-                (
-                    dict,
-                    key,
-                    entryText(e),
-                    validRange + " (a number), as "
-                  + dimensionedForm(key, *dims)
-                );
-            }
-
-            if (given != *dims)
-            {
-                badDimensions(dict, key, given, *dims);
-            }
             return multiplier*is.last().number();
         }
     }
@@ -756,13 +775,8 @@ Foam::vector Foam::sediment::readVector
         {
             badValue(dict, key, entryText(e), form.str());
         }
-        ITstream dimStream(is.name(), SubList<token>(is, close + 1 - i, i));
-        dimensionSet given(dimless);
-        given.read(dimStream, multiplier);
-        if (given != dims)
-        {
-            badDimensions(dict, key, given, dims);
-        }
+        multiplier =
+            readDimensions(dict, key, e, i, close + 1 - i, dims, form.str());
         i = close + 1;
     }
 

@@ -85,8 +85,6 @@ Foam::sediment::forceProperties::forceProperties
     const scalar alphaSmall
 )
 :
-    gradPMEAN_("gradPMEAN", dimForcePerVolume, Zero),
-    tilt_(0),
     clipUa_(false),
     alphaSmall_(alphaSmall),
     sedimentAcceleration_("sedimentAcceleration", dimAcceleration, Zero),
@@ -107,13 +105,17 @@ Foam::sediment::forceProperties::forceProperties
     }
     const IOdictionary dict(io);
 
-    gradPMEAN_.value() =
-        readVector(dict, "gradPMEAN", dimForcePerVolume, Zero);
+    const dimensionedVector gradPMEAN
+    (
+        "gradPMEAN",
+        dimForcePerVolume,
+        readVector(dict, "gradPMEAN", dimForcePerVolume, Zero)
+    );
 
-    tilt_ = readValue(dict, "tilt", dimless, 0);
-    if (tilt_ < 0 || tilt_ > 1)
+    const scalar tilt = readValue(dict, "tilt", dimless, 0);
+    if (tilt < 0 || tilt > 1)
     {
-        badValue(dict, "tilt", tilt_, "0 <= tilt <= 1");
+        badValue(dict, "tilt", tilt, "0 <= tilt <= 1");
     }
 
     const scalar clip = readValue(dict, "ClipUa", dimless, 0);
@@ -173,15 +175,15 @@ Foam::sediment::forceProperties::forceProperties
 
     const dimensionedScalar& rhoa = sediment.rho();
     const dimensionedScalar& rhob = fluid.rho();
-    fluidAcceleration_ = gradPMEAN_/rhob;
-    sedimentAcceleration_ = gradPMEAN_/(tilt_*rhob + (1 - tilt_)*rhoa);
+    fluidAcceleration_ = gradPMEAN/rhob;
+    sedimentAcceleration_ = gradPMEAN/(tilt*rhob + (1 - tilt)*rhoa);
 
     if (driven())
     {
-        Info<< "Driving force gradPMEAN " << gradPMEAN_.value()
+        Info<< "Driving force gradPMEAN " << gradPMEAN.value()
             << " Pa/m (" << io.objectPath() << "): acceleration of the fluid "
             << fluidAcceleration_.value() << ", of the sediment "
-            << sedimentAcceleration_.value() << " m/s2 (tilt " << tilt_
+            << sedimentAcceleration_.value() << " m/s2 (tilt " << tilt
             << ")" << endl;
     }
     if (clipUa_)

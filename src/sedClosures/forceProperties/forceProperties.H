@@ -96,12 +96,6 @@ class forceProperties
 {
     // Private Data
 
-        //- Driving force per unit volume [Pa/m]
-        dimensionedVector gradPMEAN_;
-
-        //- Share of the fluid density in the sediment's driving acceleration
-        scalar tilt_;
-
         //- Clip the sediment velocity where alpha < alphaSmall
         bool clipUa_;
 
@@ -132,7 +126,7 @@ public:
         //- Whether a driving force acts (gradPMEAN not zero)
         bool driven() const
         {
-            return mag(gradPMEAN_.value()) > 0;
+            return mag(fluidAcceleration_.value()) > 0;
         }
 
         //- Driving acceleration of the sediment [m/s2]
