@@ -67,6 +67,37 @@ simulationType RAS;
 RAS { RASModel twophasekEpsilon; turbulence on; printCoeffs on; }
 """
 
+TURBULENCE_B = "constant/turbulenceProperties.b"
+
+TWOPHASE_RAS = """FoamFile { version 2.0; format ascii; class dictionary;
+           location "constant"; object twophaseRASProperties; }
+SUS     SUS [0 0 0 0 0 0 0] 1;
+"""
+
+
+def turbulence_field(name, dims, value, patch_type):
+    return write(f"0/{name}", f"""FoamFile {{ version 2.0; format ascii;
+           class volScalarField; object {name}; }}
+dimensions {dims};
+internalField uniform {value};
+boundaryField {{ ".*" {{ type {patch_type}; value uniform {value}; }} }}
+""")
+
+
+# The model's convection terms for the column's divSchemes (default none)
+TURBULENCE_SCHEMES = replace(
+    "system/fvSchemes", "default none;",
+    "default none;\n    div(phi.b,k.b) Gauss upwind;\n"
+    "    div(phi.b,epsilon.b) Gauss upwind;")
+
+# k.b, epsilon.b, nut.b for a template without walls of wall functions
+TURBULENCE_FIELDS = (
+    turbulence_field("k.b", "[0 2 -2 0 0 0 0]", 1e-6, "zeroGradient"),
+    turbulence_field("epsilon.b", "[0 2 -3 0 0 0 0]", 1e-8, "zeroGradient"),
+    turbulence_field("nut.b", "[0 2 -1 0 0 0 0]", 0, "calculated"),
+    TURBULENCE_SCHEMES,
+)
+
 SPHERE_WALL = "sphere          { type movingWallVelocity; value uniform (0 0 0); }"
 
 # The sphere template with sediment (alpha 0.1) and the schemes it needs
@@ -375,10 +406,50 @@ MISTAKES = [
            *SPHERE_WITH_SEDIMENT),
      ["0/U.a", "Velocity condition 'slip' of U.a", "patch 'sphere'",
       "movingWallVelocity (no slip) or movingSlipWallVelocity (slip)"]),
-    ("turbulence model asked for", "column",
+    ("turbulence model in turbulenceProperties only", "column",
      write("constant/turbulenceProperties", TURBULENCE_RAS),
-     ["constant/turbulenceProperties", "'RAS'", "'simulationType'",
-      "valid: laminar (this solver is laminar"]),
+     ["constant/turbulenceProperties", "simulationType RAS",
+      "constant/turbulenceProperties.b (sedFoam's name)"]),
+    ("LES for the fluid", "column",
+     write(TURBULENCE_B, TURBULENCE_RAS.replace("simulationType RAS;",
+                                                "simulationType LES;")),
+     ["turbulenceProperties.b", "simulationType LES", "valid: laminar, RAS"]),
+    ("unknown RAS model", "column",
+     edits(TURBULENCE_SCHEMES,
+           write(TURBULENCE_B,
+                 TURBULENCE_RAS.replace("twophasekEpsilon", "kOmegaSST"))),
+     ["Unknown RASModel type kOmegaSST", "twophasekEpsilon"]),
+    ("RAS without its fields", "column",
+     edits(TURBULENCE_SCHEMES, write(TURBULENCE_B, TURBULENCE_RAS)),
+     ["nut.b"]),
+    ("RAS model's terms missing from fvSchemes", "column",
+     write(TURBULENCE_B, TURBULENCE_RAS),
+     ["system/fvSchemes", "div(phi.b,k.b) Gauss upwind;",
+      "div(phi.b,epsilon.b) Gauss upwind;", "turbulence model"]),
+    ("RAS coefficient out of range", "column",
+     edits(*TURBULENCE_FIELDS,
+           write(TURBULENCE_B, TURBULENCE_RAS.replace(
+               "printCoeffs on;",
+               "printCoeffs on; twophasekEpsilonCoeffs { C1 -1; }"))),
+     ["twophasekEpsilonCoeffs", "C1 -1", "valid C1 > 0"]),
+    ("twophasekOmega without nutMax", "column",
+     edits(*TURBULENCE_FIELDS,
+           turbulence_field("omega.b", "[0 0 -1 0 0 0 0]", 1, "zeroGradient"),
+           replace("system/fvSchemes", "default none;",
+                   "default none;\n    div(phi.b,omega.b) Gauss upwind;"),
+           write(TURBULENCE_B, TURBULENCE_RAS.replace("twophasekEpsilon",
+                                                      "twophasekOmega"))),
+     ["Keyword nutMax 0", "twophasekOmegaCoeffs", "nutMax > 0"]),
+    ("sedFoam's local Schmidt number", "column",
+     edits(*TURBULENCE_FIELDS, write(TURBULENCE_B, TURBULENCE_RAS),
+           write("constant/twophaseRASProperties",
+                 TWOPHASE_RAS + "SUSlocal true;\n")),
+     ["twophaseRASProperties", "SUSlocal", "not implemented"]),
+    ("misspelt two-phase turbulence key", "column",
+     edits(*TURBULENCE_FIELDS, write(TURBULENCE_B, TURBULENCE_RAS),
+           write("constant/twophaseRASProperties",
+                 TWOPHASE_RAS.replace("SUS ", "SUSS "))),
+     ["twophaseRASProperties", "SUSS", "did you mean 'SUS'"]),
     ("zero-length constraint direction", "sphere",
      replace(DYNAMIC, "direction       (0 0 1);", "direction (0 0 0);"),
      ["dynamicMeshDict.sixDoFRigidBodyMotionCoeffs.constraints.fallLine",

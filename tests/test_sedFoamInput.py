@@ -600,7 +600,34 @@ def scheme_templates(tmp_path_factory):
     """The templates of test_badInput.py: the settling column (sediment,
     contact pressure), the same with the mu(I) rheology, the falling sphere
     (fluid only, moving mesh, correctPhi)."""
-    return build_templates(tmp_path_factory.mktemp("schemeTemplates"))
+    root = tmp_path_factory.mktemp("schemeTemplates")
+    templates = build_templates(root)
+    templates.update(turbulent_templates(root))
+    return templates
+
+
+def turbulent_templates(root):
+    """The clear-water open channel with twophasekEpsilon and the dilute
+    suspension in it (validation/turbulence), meshed, three writes."""
+    studies = PROJECT / "validation/turbulence"
+    found = {}
+    for name, layers, end, interval in (
+            ("openChannel", ["openChannel/case"], 0.3, 0.1),
+            ("openChannelKOmega", ["openChannel/case"], 0.3, 0.1),
+            ("rouse", ["openChannel/case", "rouse/case"], 0.06, 0.02)):
+        case = root / name
+        for layer in layers:
+            shutil.copytree(studies / layer, case, dirs_exist_ok=True)
+        (case / "system/meshResolution").write_text("NY 10;\n")
+        shutil.copytree(case / "0.orig", case / "0")
+        if name.endswith("KOmega"):
+            run("foamDictionary -entry RAS/RASModel -set twophasekOmega "
+                "constant/turbulenceProperties.b", case)
+        run(f"foamDictionary -entry endTime -set {end} system/controlDict && "
+            f"foamDictionary -entry writeInterval -set {interval} "
+            "system/controlDict && blockMesh", case, log="log.blockMesh")
+        found[name] = case
+    return found
 
 
 def test_default_none_reports_every_missing_term(scheme_templates, tmp_path):
@@ -661,11 +688,14 @@ def lookups(out):
     return found
 
 
-@pytest.mark.parametrize("template", ["column", "rheology", "sphere"])
+@pytest.mark.parametrize("template", ["column", "rheology", "sphere",
+                                      "openChannel", "openChannelKOmega",
+                                      "rouse"])
 def test_listed_terms_are_those_the_solver_uses(scheme_templates, tmp_path,
                                                 template):
     """All six sections 'default none' and empty: the message lists the
-    solver's terms.  A case with exactly those terms (and the suggested
+    solver's terms (with the fluid's turbulence model in the open channel
+    and the suspension).  A case with exactly those terms (and the suggested
     schemes) runs, and OpenFOAM looks up no other term (fvSchemes debug
     switch, from a user controlDict); the listed terms it does not look up
     are gradients of some schemes only.  README.md has every term."""

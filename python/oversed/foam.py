@@ -32,7 +32,8 @@ def _parse_value(text):
     kind, n = match.group(1), int(match.group(2))
     body = text[match.end():]
     if kind == "scalar":
-        return False, np.array(body.split(None, n)[:n], dtype=float)
+        # OpenFOAM writes lists of up to 10 values on one line, "10(a b ...)"
+        return False, np.array(body.split(")")[0].split()[:n], dtype=float)
     vectors = re.findall(r"\(([^()]*)\)", body)[:n]
     return False, np.array([[float(x) for x in v.split()] for v in vectors])
 

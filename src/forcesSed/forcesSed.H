@@ -32,7 +32,13 @@ Description
         gravity           f_g    = m g                              (Eq. 22)
     \endverbatim
 
-    and their sum F (Eq. 23).  The sums run over the faces of the selected
+    and their sum F (Eq. 23).  muEff is the solver's rho_b nu^eff: the
+    mixture viscosity of the fluidViscosityModel (Eq. 7) plus, with a
+    turbulence model of the fluid (constant/turbulenceProperties.b), its
+    eddy viscosity nu_t, so that f_nu then integrates the viscous and the
+    Reynolds stress of the eddy-viscosity model, with the wall functions'
+    nu_t on the body's wall faces (the normal gradient of U.b there is the
+    face's snGrad).  The sums run over the faces of the selected
     patches, whose face-area vectors Sf point out of the fluid, i.e. into the
     body; the stresses are the boundary values of the cell fields
     (the gradients are the boundary values of fvc::grad).  The moments are

@@ -19,3 +19,24 @@ scalar alphaCoNum = 0;
     Info<< "Courant Number max: " << CoNum
         << "  relative-velocity Courant Number max: " << alphaCoNum << endl;
 }
+
+// Diffusion number of the explicit turbulent suspension force
+// (fluidTurbulence), stable for <= 1
+scalar suspensionNum = 0;
+if (sedimentPresent && turbulence.suspension())
+{
+    suspensionNum = turbulence.suspensionNumber(runTime.deltaTValue());
+    Info<< "Turbulent suspension number max: " << suspensionNum << endl;
+    if (!adjustTimeStep && suspensionNum > 1 && !suspensionStepReported)
+    {
+        WarningInFunction
+            << "The turbulent suspension number " << suspensionNum
+            << " is above 1 at the fixed deltaT " << runTime.deltaTValue()
+            << ": the explicit suspension force makes alpha oscillate from"
+            << " cell to cell.  Lower deltaT to "
+            << runTime.deltaTValue()/suspensionNum << " or less, or set"
+            << " adjustTimeStep yes (maxSuspensionNumber, default 0.5)"
+            << nl << endl;
+        suspensionStepReported = true;
+    }
+}

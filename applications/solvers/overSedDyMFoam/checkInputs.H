@@ -24,8 +24,7 @@ Description
       >= 1, nNonOrthogonalCorrectors an integer >= 0;
     - -parallel: the start time's fields and constant/polyMesh of the case
       are not newer than their decomposed copies (a warning names them);
-    - constant/turbulenceProperties, when present, asks for laminar flow
-      (simulationType laminar: the solver has no turbulence model);
+    - (the turbulence dictionaries are checked by fluidTurbulence);
     - the boundary values of alpha.a lie in [0, alphaMax] (checkAlpha.H
       checks the internal field);
     - system/fvSchemes: the sections without a default scheme ('default
@@ -105,6 +104,8 @@ Description
             mesh.dynamic()
          && pimple.dict().lookupOrDefault("correctPhi", mesh.dynamic());
         options.ddtCorr = pimple.dict().lookupOrDefault("ddtCorr", true);
+        options.turbulenceModel =
+            sediment::fluidTurbulence::requestedModel(mesh);
 
         // The body's forcesSed, or one of the function objects; each names
         // its type (OpenFOAM's own reader would not name a misspelt keyword)
@@ -169,43 +170,6 @@ Description
                 << processorDir.name() << " (the run reads the copies; run"
                 << " decomposePar -force to use them): "
                 << flatOutput(newer) << nl << endl;
-        }
-    }
-
-    // The solver is laminar: sedFoam's turbulence models are not
-    // implemented, so a case that asks for one must not run without them
-    {
-        IOobject turbulenceIO
-        (
-            "turbulenceProperties",
-            runTime.constant(),
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        );
-        if (turbulenceIO.typeHeaderOk<IOdictionary>(true))
-        {
-            const IOdictionary turbulenceProperties(turbulenceIO);
-            const word simulationType
-            (
-                turbulenceProperties.lookupOrDefault<word>
-                (
-                    "simulationType",
-                    "laminar"
-                )
-            );
-            if (simulationType != "laminar")
-            {
-                sediment::badValue
-                (
-                    turbulenceProperties,
-                    "simulationType",
-                    simulationType,
-                    "laminar (this solver is laminar: sedFoam's RAS models,"
-                    " LES and kinetic theory are not implemented)"
-                );
-            }
         }
     }
 

@@ -59,12 +59,8 @@
         muFra = rhoa*nuFra;
     }
 
-    // Effective fluid viscosity, Eq. 7
-    if (fluidViscosity.active())
-    {
-        nuEffb = fluidViscosity.nuEff(alpha);
-        muEff = rhob*nuEffb;
-    }
+    // Effective fluid viscosity, Eq. 7, with the eddy viscosity
+    #include "effectiveFluidViscosity.H"
 
     // Drag coefficient of Eqs. 3-4
     K = drag.K(alpha, mag(Ua - Ub));

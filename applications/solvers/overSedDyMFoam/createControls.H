@@ -3,6 +3,8 @@
 bool adjustTimeStep = false;
 scalar maxCo = 1;
 scalar maxAlphaCo = 1;
+scalar maxSuspensionNumber = 0.5;
+bool suspensionStepReported = false;
 scalar maxDeltaT = GREAT;
 
 bool correctPhi = false;

@@ -448,6 +448,16 @@ volScalarField muEff
 );
 sediment::checkDimensions(muEff, muEff.dimensions(), dimDynamicViscosity);
 
+// Turbulence of the fluid phase (constant/turbulenceProperties.b), or none
+sediment::fluidTurbulence turbulence
+(
+    alpha, beta, Ua, Ub, phib, K, rhoa, rhob, nub, g
+);
+if (turbulence.active())
+{
+    #include "effectiveFluidViscosity.H"
+}
+
 // Diffusivity of the implicit contact-pressure flux in the alpha equation,
 // set by each pressure correction for the alpha equation of the next time
 // step.  It is written and read back so that a restart continues the run
@@ -487,7 +497,8 @@ const sedimentFaceForce sedimentForceFlux
     rhob,
     g,
     contactPressure->active() || shearPressure.active(),
-    alphaSmall
+    alphaSmall,
+    turbulence
 );
 
 // Checks that stop a failing run cleanly (solutionGuard.H)

@@ -18,7 +18,8 @@ Group
 
 Description
     Two-phase Eulerian-Eulerian solver for sediment (phase a) in a fluid
-    (phase b), laminar, with static, morphing or overset meshes, so that
+    (phase b), laminar or with a RAS model of the fluid, with static,
+    morphing or overset meshes, so that
     rigid bodies moved by the 6-DoF motion solver of the library
     sixDoFRigidBodyMotionSedFoam feel fluid and granular forces.
 
@@ -30,13 +31,18 @@ Description
       UEqns.H, closures.H;
     - excess pore pressure p_rbgh, PIMPLE, with partial elimination of the
       drag coupling, pEqn.H;
-    - time step from the Courant numbers of Eqs. 34-35.
+    - the turbulence of the fluid, the last stage of the loop (Fig. 1):
+      sedFoam's twophasekEpsilon or twophasekOmega when
+      constant/turbulenceProperties.b asks for RAS, correctTurbulence.H
+      (library sedTurbulenceModels, fluidTurbulence);
+    - time step from the Courant numbers of Eqs. 34-35 and, with the
+      turbulent suspension force, its diffusion number.
 
     Without constant/dynamicMeshDict the mesh is static and the solver is a
-    plain laminar sedFoam.  Where alpha.a is zero everywhere (interior and
-    boundaries) only the fluid phase is solved.
-
-    Turbulence models are not part of this solver.
+    plain sedFoam.  Where alpha.a is zero everywhere (interior and
+    boundaries) only the fluid phase is solved.  Without
+    constant/turbulenceProperties.b (or with simulationType laminar in it)
+    no turbulence model is constructed.
 
 \*---------------------------------------------------------------------------*/
 
@@ -71,6 +77,7 @@ Description
 #include "phaseFluxes.H"
 #include "sedimentFaceForce.H"
 #include "sedimentPressureCorrection.H"
+#include "fluidTurbulence.H"
 #include "sixDoFRigidBodyMotionSedSolver.H"
 #include "bodyCoupledPimpleControl.H"
 
@@ -175,6 +182,8 @@ int main(int argc, char *argv[])
             {
                 #include "pEqn.H"
             }
+
+            #include "correctTurbulence.H"
         }
 
         // A failing step stops the run after writing the last good time

@@ -51,6 +51,18 @@
         phiHbyAb += ddtCorrFlux(rAUbf, Ub, phib, Ubf);
     }
 
+    // Turbulent suspension force on the fluid, on the faces and, for the
+    // cell velocities, reconstructed from them
+    if (sedimentPresent && turbulence.suspension())
+    {
+        const surfaceScalarField suspensionFlux
+        (
+            turbulence.fluidSuspensionFlux()
+        );
+        phiHbyAb += rAUbf*suspensionFlux;
+        HbyAb += rAUb*reconstructFlux(suspensionFlux);
+    }
+
     surfaceScalarField phiHbyA("phiHbyA", phiHbyAb);
     surfaceScalarField Dp("Dp", rAUbf/rhob);
 

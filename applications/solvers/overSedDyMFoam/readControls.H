@@ -2,6 +2,9 @@
 adjustTimeStep = runTime.controlDict().lookupOrDefault("adjustTimeStep", false);
 maxCo = runTime.controlDict().lookupOrDefault<scalar>("maxCo", 1);
 maxAlphaCo = runTime.controlDict().lookupOrDefault<scalar>("maxAlphaCo", maxCo);
+// and the diffusion number of the turbulent suspension force
+maxSuspensionNumber =
+    sediment::readPositive(runTime.controlDict(), "maxSuspensionNumber", 0.5);
 maxDeltaT = runTime.controlDict().lookupOrDefault<scalar>("maxDeltaT", GREAT);
 
 // PIMPLE dictionary (fvSolution)

@@ -88,6 +88,8 @@ public:
         bool movingMesh = false;
         bool correctPhi = false;
         bool ddtCorr = false;
+        //- RAS model of the fluid, empty for laminar flow
+        word turbulenceModel;
     };
 
     //- One term of system/fvSchemes
@@ -191,6 +193,7 @@ private:
             option(options_.movingMesh, "movingMesh");
             option(options_.correctPhi, "correctPhi");
             option(options_.ddtCorr, "ddtCorr");
+            option(!options_.turbulenceModel.empty(), "turbulence");
             return os.str();
         }
 
@@ -262,6 +265,72 @@ public:
             add(interp, "interpolate(rAU.b)", linear, "pressure equation");
             add(interp, "interpolate(nuEff.b)", linear, "fluid stress");
             add(interp, "interpolate(alpha.a)", linear, "mixture flux");
+
+            // The fluid's turbulence model, k and epsilon or omega (the
+            // stratification term takes grad(alpha.a) also without
+            // sediment), and the turbulent suspension force
+            const bool turbulence = !o.turbulenceModel.empty();
+            if (turbulence)
+            {
+                const word second
+                (
+                    o.turbulenceModel == "twophasekOmega" ? "omega" : "epsilon"
+                );
+                const word diffusivity
+                (
+                    second == "omega" ? "DomegaEff" : "DepsilonEff"
+                );
+                for (const word& field : {word("k"), second})
+                {
+                    const word name(field + ".b");
+                    const word D(field == "k" ? word("DkEff") : diffusivity);
+                    add(ddt, "ddt(" + name + ")", euler, "turbulence model");
+                    add
+                    (
+                        div, "div(phi.b," + name + ")", upwind,
+                        "turbulence model"
+                    );
+                    add
+                    (
+                        lap, "laplacian(" + D + "," + name + ")", corrected,
+                        "turbulence model"
+                    );
+                    add
+                    (
+                        grad, "grad(" + name + ")", gaussLinear,
+                        "non-orthogonal correction of laplacian("
+                      + D + "," + name + ")"
+                    );
+                }
+                add
+                (
+                    grad, "grad(alpha.a)", gaussLinear,
+                    "density stratification of the turbulence model"
+                );
+            }
+            if (turbulence && o.sediment)
+            {
+                add
+                (
+                    interp, "interpolate(suspensionDiffusivity.a)", linear,
+                    "turbulent suspension of the sediment"
+                );
+                add
+                (
+                    interp, "interpolate(suspensionDiffusivity.b)", linear,
+                    "turbulent suspension of the fluid"
+                );
+                add
+                (
+                    snGrad, "snGrad(alpha.a)", "corrected",
+                    "turbulent suspension"
+                );
+                add
+                (
+                    interp, "interpolate(nut.b)", linear,
+                    "suspension number of the time step"
+                );
+            }
 
             if (o.ddtCorr)
             {

@@ -20,7 +20,11 @@ Description
     per unit alpha,
 
         f_a . Sf = (1 - rho_b/rho_a) g . Sf
-                 - snGrad(p^s) |Sf| / (rho_a max(alphaf, alphaSmall)).
+                 - snGrad(p^s) |Sf| / (rho_a max(alphaf, alphaSmall))
+                 [- SUS K nu_t beta snGrad(alpha)|Sf| / (rho_a alphaf)],
+
+    the last term sedFoam's turbulent suspension, when the fluid's
+    turbulence model acts with SUS > 0 (fluidTurbulence).
 
     The pore-pressure gradient is added by the callers.  Where the sediment
     velocity is fixed (walls) the wall takes these forces: zero there, so
@@ -48,6 +52,7 @@ SourceFiles
 #include "uniformDimensionedFields.H"
 #include "fvcSnGrad.H"
 #include "surfaceInterpolate.H"
+#include "fluidTurbulence.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -78,6 +83,9 @@ class sedimentFaceForce
         //- Floor of alphaf in the division by alpha
         const scalar alphaSmall_;
 
+        //- The fluid's turbulence (its suspension force)
+        const sediment::fluidTurbulence& turbulence_;
+
 
 public:
 
@@ -92,7 +100,8 @@ public:
             const dimensionedScalar& rhob,
             const uniformDimensionedVectorField& g,
             const bool particlePressure,
-            const scalar alphaSmall
+            const scalar alphaSmall,
+            const sediment::fluidTurbulence& turbulence
         )
         :
             alpha_(alpha),
@@ -102,7 +111,8 @@ public:
             rhob_(rhob),
             g_(g),
             particlePressure_(particlePressure),
-            alphaSmall_(alphaSmall)
+            alphaSmall_(alphaSmall),
+            turbulence_(turbulence)
         {}
 
 
@@ -119,6 +129,10 @@ public:
                 tflux.ref() -=
                     fvc::snGrad(pS_)*mesh.magSf()
                    /(rhoa_*max(fvc::interpolate(alpha_), alphaSmall_));
+            }
+            if (turbulence_.suspension())
+            {
+                tflux.ref() += turbulence_.sedimentSuspensionFlux(alphaSmall_);
             }
             forAll(Ua_.boundaryField(), patchi)
             {

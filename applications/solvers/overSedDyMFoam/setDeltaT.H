@@ -1,11 +1,16 @@
-// Adjust the time step to both Courant limits, growing by at most 20 % a step
+// Adjust the time step to both Courant limits and the suspension number,
+// growing by at most 20 % a step
 if (adjustTimeStep)
 {
     const scalar maxDeltaTFact =
         min
         (
             maxCo/(CoNum + SMALL),
-            maxAlphaCo/(alphaCoNum + SMALL)
+            min
+            (
+                maxAlphaCo/(alphaCoNum + SMALL),
+                maxSuspensionNumber/(suspensionNum + SMALL)
+            )
         );
 
     const scalar deltaTFact =

@@ -1,7 +1,13 @@
-// At the first step only reduce the time step to the Courant limits
+// At the first step only reduce the time step to the Courant limits and the
+// suspension number
 if (adjustTimeStep && runTime.timeIndex() == 0)
 {
-    const scalar CoMax = max(CoNum/maxCo, alphaCoNum/maxAlphaCo);
+    const scalar CoMax =
+        max
+        (
+            max(CoNum/maxCo, alphaCoNum/maxAlphaCo),
+            suspensionNum/maxSuspensionNumber
+        );
 
     runTime.setDeltaT
     (

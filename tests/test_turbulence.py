@@ -1,0 +1,175 @@
+"""The turbulence of the fluid phase: sedFoam's twophasekEpsilon
+(src/twoPhaseTurbulence) and the turbulent suspension force.
+
+- Clear-water open channel (validation/turbulence/openChannel, NY 20, 300 s,
+  h = 0.1 m, u* = 0.02 m/s): overSedDyMFoam with twophasekEpsilon gives
+  the profiles of OpenFOAM's pimpleFoam with kEpsilon on the same mesh and
+  time step (without sediment the two models are the same equations) to
+  1e-9, and with twophasekOmega (popeCorrection off) those of kOmega (100 s); the velocity of the log layer (y+ >= 30, y/h <= 0.2) follows the
+  law of the wall functions, ln(9.8 y+)/0.41, within 2 %; k at y/h = 0.1 is
+  the equilibrium u*^2/sqrt(Cmu) within 5 %; and the bed shear stress,
+  from the wall function's nu_t, balances the driving gradient,
+  tau_w = G h, within 0.5 % (the flow is steady).
+- Dilute suspension of fine sand in that channel
+  (validation/turbulence/rouse, 60 s): the relative velocity of the phases
+  is the balance of the drag with the submerged weight and the suspension
+  force, Ur_y = w_s + SUS nu_t (dalpha/dy)/alpha, within 2 % of w_s where
+  the alpha profile is resolved (the suspension part up to half of w_s
+  there); with SUS 0 it is w_s within 0.2 %.
+- simulationType laminar in turbulenceProperties.b changes nothing: the
+  laminar channel of test_channel gives the same fields to the last digit as
+  without the file.
+"""
+
+import re
+import shutil
+
+import numpy as np
+import pytest
+
+from conftest import PROJECT, copy_case, run
+from oversed import openChannel as oc
+from oversed.foam import read_internal, read_patch_value
+from smallCases import time_dirs
+
+OPEN_CHANNEL = PROJECT / "validation/turbulence/openChannel"
+ROUSE = PROJECT / "validation/turbulence/rouse"
+U_STAR, NU, G, RHO = 0.02, 1e-6, 4.0, 1000.0
+
+
+@pytest.fixture(scope="module")
+def channel(tmp_path_factory):
+    root = tmp_path_factory.mktemp("openChannel")
+    study = root / "openChannel"
+    shutil.copytree(OPEN_CHANNEL, study,
+                    ignore=shutil.ignore_patterns("runs", "openChannel*.*"))
+    run("./Allrun -model kEpsilon -ny 20 -endTime 300", study, log="log.Allrun",
+        timeout=300)
+    return study / "runs/kEpsilon"
+
+
+@pytest.fixture(scope="module")
+def channel_k_omega(tmp_path_factory):
+    root = tmp_path_factory.mktemp("openChannelKOmega")
+    study = root / "openChannel"
+    shutil.copytree(OPEN_CHANNEL, study,
+                    ignore=shutil.ignore_patterns("runs", "openChannel*.*"))
+    run("./Allrun -model kOmega -ny 20 -endTime 100", study, log="log.Allrun",
+        timeout=300)
+    return study / "runs/kOmega"
+
+
+@pytest.mark.parametrize("model", ["kEpsilon", "kOmega"])
+def test_twophase_model_without_sediment_is_OpenFOAMs(channel, channel_k_omega,
+                                                      model):
+    runs = channel if model == "kEpsilon" else channel_k_omega
+    ours = oc.read_profiles(runs / "ours_ny20")
+    stock = oc.read_profiles(runs / "stock_ny20")
+    for name in ("U", "k", "epsilon", "nut"):
+        diff = np.max(np.abs(ours[name] / stock[name] - 1))
+        assert diff < 1e-9, f"{name}: ours and stock differ by {diff:.2e}"
+
+
+def test_open_channel_log_law_and_equilibrium(channel):
+    p = oc.read_profiles(channel / "ours_ny20")
+    y, h = p["y"], p["h"]
+    layer = oc.log_layer(y, h, U_STAR, NU)
+    assert layer.sum() >= 3
+    error = p["U"][layer] / oc.wall_function_law(y[layer], U_STAR, NU) - 1
+    assert np.max(np.abs(error)) < 0.02, error
+    i = np.argmin(np.abs(y / h - 0.1))
+    k_ratio = p["k"][i] * np.sqrt(oc.CMU) / U_STAR**2
+    assert abs(k_ratio - 1) < 0.05, k_ratio
+
+
+def test_open_channel_bed_stress_balances_the_drive(channel):
+    case = channel / "ours_ny20"
+    time = time_dirs(case)[-1]
+    p = oc.read_profiles(case)
+    nut_wall = read_patch_value(case / time / "nut.b", "bottom")
+    tau_w = RHO * (NU + float(np.mean(nut_wall))) * p["U"][0] / p["y"][0]
+    assert abs(tau_w / (G * p["h"]) - 1) < 0.005, tau_w
+
+
+@pytest.mark.parametrize("sus", [1, 0])
+def test_suspension_force_balances_settling(tmp_path, sus):
+    study = tmp_path / "rouse"
+    shutil.copytree(ROUSE, study, ignore=shutil.ignore_patterns("runs"))
+    shutil.copytree(OPEN_CHANNEL, tmp_path / "openChannel",
+                    ignore=shutil.ignore_patterns("runs", "openChannel.*"))
+    run(f"./Allrun -endTime 60 -SUS {sus} -case runs/case", study,
+        log="log.Allrun", timeout=300)
+    # written by the study's checkSuspension (oversed.openChannel)
+    table = np.genfromtxt(study / "runs/case/suspension.csv", delimiter=",",
+                          names=True)
+    b = {name: table[name] for name in table.dtype.names}
+    r = b["resolved"] > 0
+    assert r.sum() >= 8, r
+    error = (b["Ur_y"][r] - b["predicted"][r]) / b["w_s"][r]
+    if sus:
+        assert np.max(np.abs(b["suspension"][r] / b["w_s"][r])) > 0.3
+        assert np.max(np.abs(error)) < 0.02, error
+    else:
+        assert np.max(np.abs(error)) < 0.002, error
+
+
+def test_laminar_turbulence_properties_is_bit_for_bit(tmp_path):
+    results = []
+    for name, text in (("none", None), ("laminar", "simulationType laminar;\n")):
+        case = copy_case("channel", tmp_path / name)
+        if text:
+            (case / "constant/turbulenceProperties.b").write_text(
+                "FoamFile { version 2.0; format ascii; class dictionary;"
+                " object turbulenceProperties.b; }\n" + text)
+        run("foamDictionary -entry endTime -set 0.05 system/controlDict",
+            case)
+        run("blockMesh", case, log="log.blockMesh")
+        run("overSedDyMFoam", case, log="log.overSedDyMFoam", timeout=120)
+        last = time_dirs(case)[-1]
+        results.append({f: (case / last / f).read_text().split("internalField")[1]
+                        for f in ("U.b", "p_rbgh")})
+    assert results[0] == results[1]
+
+
+def rouse_case(tmp_path, name, controls):
+    """The suspension of validation/turbulence/rouse (NY 20) with other
+    controlDict entries, meshed."""
+    case = tmp_path / name
+    shutil.copytree(OPEN_CHANNEL / "case", case)
+    shutil.copytree(ROUSE / "case", case, dirs_exist_ok=True)
+    (case / "system/meshResolution").write_text("NY 20;\n")
+    shutil.copytree(case / "0.orig", case / "0")
+    sets = " && ".join(f"foamDictionary -entry {k} -set {v} system/controlDict"
+                       for k, v in controls.items())
+    run(sets + " && blockMesh", case, log="log.blockMesh")
+    return case
+
+
+def test_suspension_number_limits_the_time_step(tmp_path):
+    """The explicit suspension force diffuses alpha with SUS nu_t: with the
+    adjustable step (maxSuspensionNumber 0.5, from a first step of 0.1 s,
+    three times the stable one) every step after the first keeps the
+    suspension number <= 0.5 and the alpha profile falls monotonically from
+    the bed; a fixed step of 0.1 s is reported with the step to use."""
+    case = rouse_case(tmp_path, "adjusted",
+                      {"deltaT": 0.1, "endTime": 20, "writeInterval": 20})
+    out = run("overSedDyMFoam", case, log="log.overSedDyMFoam",
+              timeout=300).stdout
+    numbers = [float(v) for v in
+               re.findall(r"Turbulent suspension number max: (\S+)", out)]
+    # printed at the start of each step, with the step just taken: all but
+    # the start's and the first step's (0.1 s) are limited, to the change of
+    # nu_t over one step
+    taken = numbers[2:]
+    assert len(taken) > 100 and max(taken) <= 0.55, max(taken)
+    assert max(numbers[:2]) > 1.5, numbers[:2]
+    alpha = read_internal(case / "20/alpha.a", 20)
+    assert np.all(np.diff(alpha) < 0), alpha
+
+    fixed = rouse_case(tmp_path, "fixed",
+                       {"deltaT": 0.1, "endTime": 0.3, "adjustTimeStep": "no"})
+    out = run("overSedDyMFoam", fixed, log="log.overSedDyMFoam",
+              timeout=120).stdout
+    assert re.search(r"The turbulent suspension number \S+ is above 1 at the "
+                     r"fixed deltaT 0\.1.*Lower deltaT to \S+ or less", out), \
+        out[-2000:]
