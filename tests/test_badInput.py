@@ -440,6 +440,10 @@ MISTAKES = [
            write(TURBULENCE_B, TURBULENCE_RAS.replace("twophasekEpsilon",
                                                       "twophasekOmega"))),
      ["Keyword nutMax 0", "twophasekOmegaCoeffs", "nutMax > 0"]),
+    ("turbulence fields without a linear solver", "column",
+     edits(*TURBULENCE_FIELDS, write(TURBULENCE_B, TURBULENCE_RAS)),
+     ["system/fvSolution", "No linear solver for 4(k.b k.bFinal epsilon.b "
+      "epsilon.bFinal)", "of the fluid's turbulence model"]),
     ("sedFoam's local Schmidt number", "column",
      edits(*TURBULENCE_FIELDS, write(TURBULENCE_B, TURBULENCE_RAS),
            write("constant/twophaseRASProperties",

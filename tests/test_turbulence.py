@@ -30,7 +30,8 @@ import pytest
 from conftest import PROJECT, copy_case, run
 from oversed import openChannel as oc
 from oversed.foam import read_internal, read_patch_value
-from smallCases import time_dirs
+from oversed.body import read_state
+from smallCases import build_sphere, edit, set_controls, time_dirs
 
 OPEN_CHANNEL = PROJECT / "validation/turbulence/openChannel"
 ROUSE = PROJECT / "validation/turbulence/rouse"
@@ -173,3 +174,53 @@ def test_suspension_number_limits_the_time_step(tmp_path):
     assert re.search(r"The turbulent suspension number \S+ is above 1 at the "
                      r"fixed deltaT 0\.1.*Lower deltaT to \S+ or less", out), \
         out[-2000:]
+
+
+def test_turbulence_on_a_morphing_mesh(tmp_path):
+    """The falling sphere of FallingSphereMorphing (M0, 0.02 s) with
+    twophasekEpsilon: the model's fields move with the mesh (no failed
+    step, k.b and nut.b written at the moved mesh's time) and, at the
+    sphere's Reynolds number of about 1, the eddy viscosity stays below 2 %
+    of the oil's, so the sphere falls as in the laminar run (within 1e-3 of
+    its velocity)."""
+    velocity = {}
+    for name in ("laminar", "kEpsilon"):
+        (tmp_path / name).mkdir()
+        case = build_sphere(tmp_path / name)
+        set_controls(case, endTime="0.02")
+        if name == "kEpsilon":
+            for field, dims, value, wall in (
+                    ("k.b", "[0 2 -2 0 0 0 0]", 1e-6, "kqRWallFunction"),
+                    ("epsilon.b", "[0 2 -3 0 0 0 0]", 1e-7,
+                     "epsilonWallFunction"),
+                    ("nut.b", "[0 2 -1 0 0 0 0]", 0, "nutkWallFunction")):
+                (case / "0" / field).write_text(
+                    "FoamFile { version 2.0; format ascii; class "
+                    f"volScalarField; object {field}; }}\ndimensions {dims};\n"
+                    f"internalField uniform {value};\nboundaryField {{ \".*\" "
+                    f"{{ type {wall}; value uniform {value}; }} }}\n")
+            (case / "constant/turbulenceProperties.b").write_text(
+                "FoamFile { version 2.0; format ascii; class dictionary; "
+                "object turbulenceProperties.b; }\nsimulationType RAS;\n"
+                "RAS { RASModel twophasekEpsilon; turbulence on; "
+                "printCoeffs off; }\n")
+            edit(case / "system/fvSchemes", "    div(phi.b,U.b)  Gauss linear;",
+                 "    div(phi.b,U.b)  Gauss linear;\n"
+                 "    div(phi.b,k.b)  Gauss upwind;\n"
+                 "    div(phi.b,epsilon.b) Gauss upwind;")
+            edit(case / "system/fvSolution", "solvers\n{",
+                 "solvers\n{\n    \"(k.b|epsilon.b)(|Final)\" { solver "
+                 "PBiCGStab; preconditioner DILU; tolerance 1e-10; relTol 0; }")
+        run("overSedDyMFoam", case, log="log.overSedDyMFoam", timeout=600)
+        velocity[name] = read_state(case)["w"][-1]
+        if name == "kEpsilon":
+            last = time_dirs(case)[-1]
+            nut = read_internal(case / last / "nut.b")
+            assert (case / last / "k.b").exists()
+            assert (case / last / "polyMesh/points").exists()
+            nu = float(re.search(r"phaseb\s*\{[^}]*\bnu\s+([^;\s]+)",
+                                 (case / "constant/transportProperties")
+                                 .read_text()).group(1))
+            assert np.all(np.isfinite(nut)) and nut.max() < 0.02 * nu, nut.max()
+    assert velocity["laminar"] < 0
+    assert abs(velocity["kEpsilon"] / velocity["laminar"] - 1) < 1e-3, velocity

@@ -15,7 +15,10 @@ Description
     included after the fields are created: the solver, preconditioner and
     smoother of every field solved must be known to OpenFOAM for its kind
     of matrix (sediment::checkLinearSolver), since OpenFOAM's own message at
-    the first solve names neither the field nor the file.
+    the first solve names neither the field nor the file; and the fields of
+    the fluid's turbulence model, solved only at the end of the first time
+    step, must have an entry (with their Final variants), all missing ones
+    named at once.
 
 \*---------------------------------------------------------------------------*/
 
@@ -32,6 +35,7 @@ Description
             wordList({Ua.name(), alpha.name(), pa.name()})
         );
     }
+    asymmetricFields.append(turbulence.solvedFields());
     const auto matches = [](const keyType& key, const wordList& fields)
     {
         for (const word& field : fields)
@@ -64,5 +68,32 @@ Description
         {
             sediment::checkLinearSolver(e.dict(), false);
         }
+    }
+
+    wordList missing;
+    for (const word& field : turbulence.solvedFields())
+    {
+        for (const word& name : {field, word(field + "Final")})
+        {
+            bool found = false;
+            for (const entry& e : mesh.solutionDict().subOrEmptyDict("solvers"))
+            {
+                found = found || (e.isDict() && e.keyword().match(name));
+            }
+            if (!found)
+            {
+                missing.append(name);
+            }
+        }
+    }
+    if (!missing.empty())
+    {
+        FatalIOErrorInFunction(mesh.solutionDict())
+            << "No linear solver for " << flatOutput(missing) << " of the"
+            << " fluid's turbulence model in the solvers of "
+            << mesh.solutionDict().name() << " (valid: an entry for each,"
+            << " e.g. \"(k.b|epsilon.b|omega.b)(|Final)\" { solver PBiCGStab;"
+            << " preconditioner DILU; tolerance 1e-8; relTol 0; })"
+            << exit(FatalIOError);
     }
 }

@@ -134,6 +134,24 @@ Foam::tmp<Foam::volScalarField> Foam::sediment::fluidTurbulence::nut() const
 }
 
 
+Foam::wordList Foam::sediment::fluidTurbulence::solvedFields() const
+{
+    if (!active())
+    {
+        return wordList();
+    }
+    const word group(model_->U().group());
+    const word second
+    (
+        model_->type() == "twophasekOmega" ? "omega" : "epsilon"
+    );
+    wordList fields(2);
+    fields[0] = IOobject::groupName("k", group);
+    fields[1] = IOobject::groupName(second, group);
+    return fields;
+}
+
+
 void Foam::sediment::fluidTurbulence::correct()
 {
     model_->correct();

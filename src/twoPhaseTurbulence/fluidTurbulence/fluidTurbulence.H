@@ -154,6 +154,10 @@ public:
         //- Eddy viscosity nu_t of the fluid (only when active)
         tmp<volScalarField> nut() const;
 
+        //- Names of the fields the model solves (k.b and epsilon.b or
+        //- omega.b), empty when not active
+        wordList solvedFields() const;
+
         //- Solve the model's equations
         void correct();
 
