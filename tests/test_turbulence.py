@@ -224,3 +224,44 @@ def test_turbulence_on_a_morphing_mesh(tmp_path):
             assert np.all(np.isfinite(nut)) and nut.max() < 0.02 * nu, nut.max()
     assert velocity["laminar"] < 0
     assert abs(velocity["kEpsilon"] / velocity["laminar"] - 1) < 1e-3, velocity
+
+
+def test_mixing_length_follows_prandtl(tmp_path):
+    """twophaseMixingLength in the clear-water open channel (kappaLM 0.41,
+    the wall stress from nutUWallFunction, NY 20, steady): between the cell
+    centres away from the bed and the surface (y/h 0.15-0.85) the velocity
+    rises as Prandtl's mixing-length solution of the uniform channel,
+    (nu + kappa^2 y^2 |du/dy|) du/dy = u*^2 (1 - y/h), within 2 %."""
+    study = tmp_path / "openChannel"
+    shutil.copytree(OPEN_CHANNEL, study,
+                    ignore=shutil.ignore_patterns("runs", "openChannel*.*"))
+    run("./Allrun -model mixingLength -ny 20", study, log="log.Allrun",
+        timeout=300)
+    p = oc.read_profiles(study / "runs/mixingLength/ours_ny20")
+    y, h = p["y"], p["h"]
+    reference = oc.mixing_length_increments(y, U_STAR, NU, h, 0.41)
+    inner = (y[:-1] / h >= 0.15) & (y[1:] / h <= 0.85)
+    error = np.diff(p["U"])[inner] / reference[inner] - 1
+    assert inner.sum() >= 12 and np.max(np.abs(error)) < 0.02, error
+
+
+def test_mixing_length_needs_a_column(tmp_path):
+    """The 2-D laminar channel (40 x 20 cells) with twophaseMixingLength
+    stops at start-up: the model is for a 1-D column along gravity."""
+    case = copy_case("channel", tmp_path)
+    (case / "constant/turbulenceProperties.b").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; "
+        "object turbulenceProperties.b; }\nsimulationType RAS;\n"
+        "RAS { RASModel twophaseMixingLength; turbulence on; }\n")
+    (case / "0/nut.b").write_text(
+        "FoamFile { version 2.0; format ascii; class volScalarField; "
+        "object nut.b; }\ndimensions [0 2 -1 0 0 0 0];\ninternalField "
+        "uniform 0;\nboundaryField { \".*\" { type calculated; value uniform "
+        "0; } frontAndBack { type empty; } }\n")
+    run("blockMesh", case, log="log.blockMesh")
+    proc = run("overSedDyMFoam", case, log="log.overSedDyMFoam", check=False,
+               timeout=120)
+    assert proc.returncode != 0
+    assert "twophaseMixingLength is for a 1-D column of cells along gravity" \
+        in proc.stdout, proc.stdout[-2000:]
+    assert time_dirs(case) == []

@@ -161,3 +161,24 @@ def suspension_balance(case, time=None):
     return {"y": y, "alpha": alpha, "Ur_y": ur[:, 1], "w_s": w_s,
             "suspension": suspension, "predicted": w_s + suspension,
             "resolved": change < 0.2, "SUS": sus}
+
+
+def mixing_length_increments(y, u_star, nu, h, kappa):
+    """Velocity differences between neighbouring cell centres y of Prandtl's
+    mixing-length solution of the uniform open channel, l_m = kappa y: the
+    total stress (nu + l_m^2 |du/dy|) du/dy = u*^2 (1 - y/h) gives
+
+        du/dy = (-nu + sqrt(nu^2 + 4 kappa^2 y^2 u*^2 (1 - y/h)))/(2 kappa^2 y^2),
+
+    integrated between the centres (Simpson's rule on 200 intervals)."""
+    def gradient(z):
+        lm2 = (kappa * z)**2
+        return (-nu + np.sqrt(nu**2 + 4 * lm2 * u_star**2 * (1 - z / h))) \
+            / (2 * lm2)
+    increments = []
+    for lower, upper in zip(y[:-1], y[1:]):
+        z = np.linspace(lower, upper, 201)
+        w = np.ones(201)
+        w[1:-1:2], w[2:-1:2] = 4, 2
+        increments.append(np.sum(w * gradient(z)) * (upper - lower) / 600)
+    return np.array(increments)

@@ -270,7 +270,9 @@ public:
             // stratification term takes grad(alpha.a) also without
             // sediment), and the turbulent suspension force
             const bool turbulence = !o.turbulenceModel.empty();
-            if (turbulence)
+            const bool transportedTurbulence =
+                turbulence && o.turbulenceModel != "twophaseMixingLength";
+            if (transportedTurbulence)
             {
                 const word second
                 (

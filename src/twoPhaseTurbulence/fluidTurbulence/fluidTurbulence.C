@@ -136,7 +136,7 @@ Foam::tmp<Foam::volScalarField> Foam::sediment::fluidTurbulence::nut() const
 
 Foam::wordList Foam::sediment::fluidTurbulence::solvedFields() const
 {
-    if (!active())
+    if (!active() || model_->type() == "twophaseMixingLength")
     {
         return wordList();
     }

@@ -62,7 +62,8 @@ Usage
         RAS            | OpenFOAM's RAS dictionary       | with RAS |
     \endtable
 
-    RAS models: twophasekEpsilon, twophasekOmega.  PIMPLE's turbOnFinalIterOnly (OpenFOAM's,
+    RAS models: twophasekEpsilon, twophasekOmega, twophaseMixingLength
+    (1-D columns).  PIMPLE's turbOnFinalIterOnly (OpenFOAM's,
     default yes) solves the model at the final outer corrector only.
 
 SourceFiles
@@ -155,7 +156,7 @@ public:
         tmp<volScalarField> nut() const;
 
         //- Names of the fields the model solves (k.b and epsilon.b or
-        //- omega.b), empty when not active
+        //- omega.b), empty when not active or for the mixing length
         wordList solvedFields() const;
 
         //- Solve the model's equations

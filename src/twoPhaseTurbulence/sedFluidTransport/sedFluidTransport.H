@@ -171,6 +171,12 @@ public:
             return alpha_;
         }
 
+        //- Gravity
+        const uniformDimensionedVectorField& g() const
+        {
+            return g_;
+        }
+
         //- Inverse turbulent Schmidt number 1/sigma_c
         scalar SUS() const
         {

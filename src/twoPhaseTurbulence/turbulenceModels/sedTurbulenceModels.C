@@ -66,4 +66,7 @@ makeRASModel(twophasekEpsilon);
 #include "twophasekOmega.H"
 makeRASModel(twophasekOmega);
 
+#include "twophaseMixingLength.H"
+makeRASModel(twophaseMixingLength);
+
 // ************************************************************************* //

@@ -24,4 +24,10 @@ RAS
         nutMax          1;
         popeCorrection  false;  // none in a 2-D flow anyway
     }
+
+    twophaseMixingLengthCoeffs
+    {
+        kappaLM     0.41;   // von Karman's constant of clear water (sedFoam's
+                            // default 0.225 is for sheet flows)
+    }
 }
