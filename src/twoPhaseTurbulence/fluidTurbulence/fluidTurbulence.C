@@ -18,7 +18,7 @@ License
 #include "surfaceInterpolate.H"
 #include "fvcSurfaceIntegrate.H"
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * * //
 
 Foam::word Foam::sediment::fluidTurbulence::requestedModel
 (
