@@ -113,3 +113,16 @@ def build_templates(root):
     set_controls(sphere, endTime="3e-4", deltaT="1e-4", adjustTimeStep="no",
                  writeControl="timeStep", writeInterval="1")
     return {"column": column, "rheology": rheology, "sphere": sphere}
+
+
+def write_turbulence_field(case, name, dims, value, patch_type):
+    """Write 0/<name>, a uniform volScalarField of a turbulence model with
+    the condition patch_type on every patch (the empty ones take it as
+    empty)."""
+    (pathlib.Path(case) / "0" / name).write_text(
+        f"""FoamFile {{ version 2.0; format ascii;
+           class volScalarField; object {name}; }}
+dimensions {dims};
+internalField uniform {value};
+boundaryField {{ ".*" {{ type {patch_type}; value uniform {value}; }} }}
+""")

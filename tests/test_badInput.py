@@ -24,7 +24,7 @@ import pytest
 
 from conftest import run
 from smallCases import (OVERSET_TUTORIAL, SPHERE_TUTORIAL, build_templates,
-                        copy, time_dirs)
+                        copy, time_dirs, write_turbulence_field)
 
 
 @pytest.fixture(scope="module")
@@ -76,12 +76,10 @@ SUS     SUS [0 0 0 0 0 0 0] 1;
 
 
 def turbulence_field(name, dims, value, patch_type):
-    return write(f"0/{name}", f"""FoamFile {{ version 2.0; format ascii;
-           class volScalarField; object {name}; }}
-dimensions {dims};
-internalField uniform {value};
-boundaryField {{ ".*" {{ type {patch_type}; value uniform {value}; }} }}
-""")
+    """Edit: add the turbulence field 0/<name> (smallCases)."""
+    def edit(case):
+        write_turbulence_field(case, name, dims, value, patch_type)
+    return edit
 
 
 # The model's convection terms for the column's divSchemes (default none)

@@ -31,7 +31,8 @@ from conftest import PROJECT, copy_case, run
 from oversed import openChannel as oc
 from oversed.foam import read_internal, read_patch_value
 from oversed.body import read_state
-from smallCases import build_sphere, edit, set_controls, time_dirs
+from smallCases import (build_sphere, edit, set_controls, time_dirs,
+                        write_turbulence_field)
 
 OPEN_CHANNEL = PROJECT / "validation/turbulence/openChannel"
 ROUSE = PROJECT / "validation/turbulence/rouse"
@@ -194,11 +195,7 @@ def test_turbulence_on_a_morphing_mesh(tmp_path):
                     ("epsilon.b", "[0 2 -3 0 0 0 0]", 1e-7,
                      "epsilonWallFunction"),
                     ("nut.b", "[0 2 -1 0 0 0 0]", 0, "nutkWallFunction")):
-                (case / "0" / field).write_text(
-                    "FoamFile { version 2.0; format ascii; class "
-                    f"volScalarField; object {field}; }}\ndimensions {dims};\n"
-                    f"internalField uniform {value};\nboundaryField {{ \".*\" "
-                    f"{{ type {wall}; value uniform {value}; }} }}\n")
+                write_turbulence_field(case, field, dims, value, wall)
             (case / "constant/turbulenceProperties.b").write_text(
                 "FoamFile { version 2.0; format ascii; class dictionary; "
                 "object turbulenceProperties.b; }\nsimulationType RAS;\n"

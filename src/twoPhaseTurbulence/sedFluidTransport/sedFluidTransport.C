@@ -221,6 +221,20 @@ Foam::sedFluidTransport::particleResponseTime() const
 }
 
 
+Foam::tmp<Foam::volScalarField::Internal>
+Foam::sedFluidTransport::unfollowedDragDampingRate
+(
+    const volScalarField::Internal& epsilonByK
+) const
+{
+    const volScalarField::Internal tmf
+    (
+        exp(-6*B_*particleResponseTime()().v()*epsilonByK)
+    );
+    return (1 - tmf)*dragDampingRate()().v();
+}
+
+
 Foam::tmp<Foam::volScalarField>
 Foam::sedFluidTransport::stratification() const
 {

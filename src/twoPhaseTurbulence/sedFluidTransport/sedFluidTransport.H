@@ -119,6 +119,9 @@ class sedFluidTransport
         //- ESD1 = (K/rho_b) grad(alpha).(U_b - U_a)_h
         tmp<volScalarField> relativeVelocityTerm() const;
 
+        //- Particle response time t_p = rho_a/max(beta K, Tpsmall)
+        tmp<volScalarField> particleResponseTime() const;
+
 
 public:
 
@@ -190,14 +193,13 @@ public:
         //- KE3 ESD3, sedFoam's extra drag damping of k (zero by default)
         tmp<volScalarField> extraDragDampingRate() const;
 
-        //- Particle response time t_p = rho_a/max(beta K, Tpsmall)
-        tmp<volScalarField> particleResponseTime() const;
-
-        //- B of t_mf = exp(-B t_p/t_l)
-        scalar B() const
-        {
-            return B_;
-        }
+        //- ESD2 = (1 - t_mf) ESD3, the drag damping of the fluctuations
+        //- that the grains do not follow, t_mf = exp(-B t_p/t_l) with the
+        //- eddy time t_l = k/(6 epsilon), from epsilon/k of the model
+        tmp<volScalarField::Internal> unfollowedDragDampingRate
+        (
+            const volScalarField::Internal& epsilonByK
+        ) const;
 
         //- ESD4: the density stratification term of k per nu_t [1/s^2]
         tmp<volScalarField> stratification() const;

@@ -196,19 +196,10 @@ void Foam::RASModels::twophasekEpsilon<BasicTurbulenceModel>::correct()
     );
     tgradU.clear();
 
-    // Drag damping rate (KE2 (1 - t_mf) + KE3) ESD3, t_mf = exp(-B t_p/t_l)
-    // with the eddy time t_l = k/(6 epsilon)
-    const volScalarField::Internal tmf
-    (
-        exp
-        (
-           -6*mixture.B()*mixture.particleResponseTime()().v()
-           *epsilon_.v()/k_.v()
-        )
-    );
+    // Drag damping rate KE2 (1 - t_mf) ESD3 + KE3 ESD3
     const volScalarField::Internal dragDamping
     (
-        KE2_*(1 - tmf)*mixture.dragDampingRate()().v()
+        KE2_*mixture.unfollowedDragDampingRate(epsilon_.v()/k_.v())
       + mixture.extraDragDampingRate()().v()
     );
 

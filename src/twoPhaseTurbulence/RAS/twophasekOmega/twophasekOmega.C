@@ -259,18 +259,11 @@ void Foam::RASModels::twophasekOmega<BasicTurbulenceModel>::correct()
     }
     tgradU.clear();
 
-    // Drag damping rate ESD3 (1 - t_mf), t_mf = exp(-6 B t_p Cmu omega), and
-    // sedFoam's extra damping KE3 ESD3
-    const volScalarField::Internal tmf
-    (
-        exp
-        (
-           -6*mixture.B()*mixture.particleResponseTime()().v()*Cmu_*omega_.v()
-        )
-    );
+    // Drag damping rate (1 - t_mf) ESD3, epsilon/k = Cmu omega, and sedFoam's
+    // extra damping KE3 ESD3
     const volScalarField::Internal dragDamping
     (
-        (1 - tmf)*mixture.dragDampingRate()().v()
+        mixture.unfollowedDragDampingRate(Cmu_*omega_.v())
     );
     const volScalarField::Internal extraDamping
     (
